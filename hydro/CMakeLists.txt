@@ -3,6 +3,7 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 add_library(moonpool_hydro
   added_mass.cpp
   capytaine_reader.cpp
+  coefficient_loads.cpp
   current.cpp
   damping.cpp
   database.cpp
@@ -19,6 +20,7 @@ add_library(moonpool_hydro
   state_space.cpp
   wamit_reader.cpp
   waves.cpp
-  wetted_surface.cpp)
+  wetted_surface.cpp
+  wind.cpp)
 target_link_libraries(moonpool_hydro PUBLIC moonpool_engine PRIVATE PkgConfig::NETCDF)
 moonpool_warnings(moonpool_hydro)

@@ -1,4 +1,5 @@
 add_library(moonpool_crane
+  couplings.cpp
   crane.cpp
   lifting_gear.cpp
   operation.cpp

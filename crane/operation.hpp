@@ -1,21 +1,23 @@
 #pragma once
-// The operation script: a timeline of actions on the lifting gear, each taken at a time or
-// when a condition on an output channel first holds ("when payload.z < -2"). Every action
-// taken is an event ("action"). It runs as an inspector, after every step: what it commands
-// acts from the next step on.
+// The operation script: a timeline of actions on the lifting gear and the couplings, each taken
+// at a time or when a condition on an output channel first holds ("when payload.z < -2"):
+// winch speeds, slew and luff moves, heave compensation on or off, sea fastenings and grippers
+// released, grippers engaged. Every action taken is an event ("action"). It runs as an
+// inspector, after every step: what it commands acts from the next step on.
 
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "crane/couplings.hpp"
 #include "crane/lifting_gear.hpp"
 #include "engine/channels.hpp"
 #include "engine/forces.hpp"
 
 namespace moonpool::crane {
 
-enum class ActionKind { WinchSpeed, Slew, Luff };
+enum class ActionKind { WinchSpeed, Slew, Luff, HeaveCompensation, Release, Engage };
 
 struct ActionDef {
   std::string name;                 // for the event; default "<kind> <target>"
@@ -24,16 +26,19 @@ struct ActionDef {
   bool above = false;               // true: channel > value, false: channel < value
   double value = 0.0;
   ActionKind kind = ActionKind::WinchSpeed;
-  std::string target;               // the wire (winch) or the crane
+  std::string target;               // the wire (winch, heave compensation), crane or coupling
   double amount = 0.0;              // winch speed [m/s] (> 0 pays out), slew or luff [rad]
   double rate = 0.0;                // slew or luff rate [rad/s]; 0: the crane's limit
+  bool on = true;                   // heave compensation switched on (true) or off
   std::vector<std::string> validate() const;
 };
 
 class OperationScript : public Inspector {
  public:
-  // gear must outlive the script; throws Error on an unknown wire or crane
-  OperationScript(std::vector<ActionDef> actions, LiftingGear& gear);
+  // gear and couplings (either may be null when the scene has none) must outlive the script;
+  // throws Error naming the action when its wire, crane or coupling is unknown, of the wrong
+  // kind, or the part it needs is missing
+  OperationScript(std::vector<ActionDef> actions, LiftingGear* gear, Couplings* couplings);
 
   void observe(double t, std::vector<Event>& events) override;
   std::vector<std::string> bind(const ChannelSet& channels) override;
@@ -44,7 +49,8 @@ class OperationScript : public Inspector {
   std::vector<ActionDef> actions_;
   std::vector<bool> done_;
   std::vector<const Channel*> channels_;  // per action, null for timed ones
-  LiftingGear& gear_;
+  LiftingGear* gear_;
+  Couplings* couplings_;
 };
 
 }  // namespace moonpool::crane

@@ -34,9 +34,14 @@ std::vector<std::string> WinchDef::validate(const std::string& who) const {
   return p;
 }
 
-Winch::Winch(const WinchDef& def) : def_(def), drum_length_(def.length) {}
+Winch::Winch(const WinchDef& def) : def_(def), drum_length_(def.length), compensating_(def.heave_compensation) {}
 
 void Winch::setSpeed(double speed) { command_ = std::clamp(speed, -def_.max_speed, def_.max_speed); }
+
+void Winch::setHeaveCompensation(bool on) {
+  if (on && !compensating_) rereference_ = true;
+  compensating_ = on;
+}
 
 double Winch::targetSpeed(double t) const {
   for (const WinchRun& r : def_.runs)
@@ -67,10 +72,18 @@ void Winch::update(double t, double tip_z, double tip_vz) {
     drive(targetSpeed(t_), dt);
     t_ = t;
   }
-  if (def_.heave_compensation) {
+  if (rereference_) {
+    // switched on: count the rise from here, keeping the offset
+    rereference_ = false;
+    tip_z0_ = tip_z;
+    compensation_base_ = compensation_;
+  }
+  if (compensating_) {
     const double gain = 1.0 - def_.compensation_residual;
-    compensation_ = gain * (tip_z - tip_z0_);
+    compensation_ = compensation_base_ + gain * (tip_z - tip_z0_);
     compensation_rate_ = gain * tip_vz;
+  } else {
+    compensation_rate_ = 0.0;
   }
 }
 

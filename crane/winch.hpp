@@ -3,8 +3,9 @@
 // the speed programme (runs with start and stop times, else the script's speed command),
 // ramped at the acceleration limit, and stops hard at the length limits (the heave
 // compensation offset comes on top of the drum length, outside those limits). Active heave
-// compensation pays out (1 - residual) of the crane tip's rise since the start, so that only the
-// residual fraction of the tip heave reaches the load. In constant-tension mode the drum
+// compensation pays out (1 - residual) of the crane tip's rise since it was switched on (the
+// start, or the script's command), so that only the residual fraction of the tip heave reaches
+// the load; switched off, its offset holds. In constant-tension mode the drum
 // instead pays out or hauls in each step to the length at which the wire's elastic tension is
 // the set tension; when the speed or acceleration limit does not allow that, it follows the
 // target on a braking curve and catches up.
@@ -45,6 +46,10 @@ class Winch {
 
   // the script's pay-out speed [m/s], used when no run is active (clamped to max_speed)
   void setSpeed(double speed);
+  // heave compensation on or off (speed mode); switched on, it counts the tip's rise from the
+  // tip height at the next update, on top of the offset it holds, so the length does not jump
+  void setHeaveCompensation(bool on);
+  bool heaveCompensation() const { return compensating_; }
   // advance to time t [s] with the crane tip at height tip_z [m] rising at tip_vz [m/s]; the
   // first call only sets the reference time and tip height
   void update(double t, double tip_z, double tip_vz);
@@ -66,6 +71,8 @@ class Winch {
   double command_ = 0.0;
   double drum_length_, drum_speed_ = 0.0;
   double compensation_ = 0.0, compensation_rate_ = 0.0;
+  double compensation_base_ = 0.0;  // offset held when compensation was last switched on [m]
+  bool compensating_ = false, rereference_ = false;
   double t_ = 0.0, tip_z0_ = 0.0;
   double want_ = 0.0;  // constant-tension length of the last step [m]
   bool started_ = false;

@@ -183,19 +183,29 @@ std::vector<crane::ActionDef> readOperation(Reader& parent, const std::string& k
       d.value = v;
     }
     const bool winch = a.has("winch"), slew = a.has("slew"), luff = a.has("luff");
-    if (int(winch) + int(slew) + int(luff) != 1) a.fail("", "an action moves one thing: winch, slew or luff");
+    const bool heave = a.has("heave_compensation"), release = a.has("release"), engage = a.has("engage");
+    if (int(winch) + int(slew) + int(luff) + int(heave) + int(release) + int(engage) != 1)
+      a.fail("", "an action does one thing: winch, slew, luff, heave_compensation, release or engage");
     if (winch) {
       d.kind = crane::ActionKind::WinchSpeed;
       d.target = a.text("winch", "");
       if (!a.has("speed")) a.fail("", "a winch action needs speed [m/s] (> 0 pays out)");
       d.amount = a.number("speed", 0.0);
-    } else {
+    } else if (slew || luff) {
       d.kind = slew ? crane::ActionKind::Slew : crane::ActionKind::Luff;
       d.target = a.text(slew ? "slew" : "luff", "");
       const auto to = a.quantity("to", "to_deg", kDeg);
       if (!to) a.fail("", "a slew or luff action needs to / to_deg, the angle to go to");
       d.amount = *to;
       d.rate = a.quantity("rate", "rate_deg", kDeg).value_or(0.0);
+    } else if (heave) {
+      d.kind = crane::ActionKind::HeaveCompensation;
+      d.target = a.text("heave_compensation", "");
+      if (!a.has("on")) a.fail("", "a heave_compensation action needs on: true or false");
+      d.on = a.flag("on", true);
+    } else {
+      d.kind = release ? crane::ActionKind::Release : crane::ActionKind::Engage;
+      d.target = a.text(release ? "release" : "engage", "");
     }
     a.finish();
     a.failOn(d.validate());

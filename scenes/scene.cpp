@@ -9,7 +9,10 @@
 #include "engine/sha256.hpp"
 #include "hydro/database_file.hpp"
 #include "scenes/environment.hpp"
+#include "scenes/couplings.hpp"
+#include "scenes/mooring.hpp"
 #include "scenes/reader.hpp"
+#include "scenes/wind.hpp"
 
 namespace moonpool::scene {
 namespace {
@@ -91,6 +94,8 @@ BodyDef readBody(Reader& r) {
     b.locked[it - dofs.begin()] = true;
   }
   r.node("hydro");   // read by loadScene once the environment is known
+  r.node("wind_loads");
+  r.node("current_loads");
   r.node("colour");  // read by loadScene for rendering
   b.friction = r.number("friction", b.friction);
   b.restitution = r.number("restitution", b.restitution);
@@ -200,6 +205,10 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     const auto problems = def.ocean->validate();
     if (!problems.empty()) env.fail("", problems.front());
   }
+  if (env.has("wind")) {
+    Reader w = env.map("wind");
+    def.wind = readWind(w, def.seed);
+  }
   env.finish();
 
   // settings that depend on each other
@@ -231,6 +240,13 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
       def.hydro.push_back(std::nullopt);
     }
     def.databases.push_back(link);
+    if (b.has("wind_loads") && !def.wind) b.fail("wind_loads", "wind loads need environment.wind");
+    if (b.has("current_loads") && !(def.ocean && def.ocean->current))
+      b.fail("current_loads", "current loads need environment.current");
+    for (auto& l : readCoefficientLoads(b, body.name, hydro::FlowKind::wind, def.wind ? def.wind->air_density : 0.0))
+      def.flow_loads.push_back(std::move(l));
+    for (auto& l : readCoefficientLoads(b, body.name, hydro::FlowKind::current, def.ocean ? def.ocean->water.density : 0.0))
+      def.flow_loads.push_back(std::move(l));
     def.bodies.push_back(std::move(body));
   }
   if (r.has("lifting")) {
@@ -241,9 +257,22 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     Reader c = r.map("contacts");
     def.contacts = readContacts(c);
   }
+  if (r.has("mooring")) {
+    if (!def.ocean) r.fail("mooring", "mooring lines hang in water: add environment.water");
+    Reader m = r.map("mooring");
+    def.mooring = readMooring(m, def.ocean->water.density, s.gravity);
+  }
   def.criteria = readCriteria(r, "criteria");
+  if (r.has("couplings")) {
+    Reader c = r.map("couplings");
+    def.couplings = readCouplings(c);
+  }
   def.operation = readOperation(r, "operation");
-  if (!def.operation.empty() && !def.lifting) r.fail("operation", "the operation script moves lifting gear: add lifting:");
+  for (const crane::ActionDef& a : def.operation) {
+    const bool on_couplings = a.kind == crane::ActionKind::Release || a.kind == crane::ActionKind::Engage;
+    if (!on_couplings && !def.lifting) r.fail("operation", "the operation script moves lifting gear: add lifting:");
+    if (on_couplings && !def.couplings) r.fail("operation", "the action '" + a.name + "' acts on a coupling: add couplings:");
+  }
   if (r.has("video")) {
     Reader v = r.map("video");
     def.video = readVideo(v, def.bodies);
@@ -335,13 +364,50 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
       if (def.hydro[i]) forces->addBody(sim->world(), ids[i], *def.hydro[i]);
     sim->addModel(std::move(forces));
   }
+  if (def.wind || !def.flow_loads.empty()) {
+    auto wind = def.wind ? std::make_shared<const hydro::WindField>(*def.wind) : nullptr;
+    std::shared_ptr<const hydro::Current> current;
+    if (def.ocean && def.ocean->current)
+      current = std::make_shared<const hydro::Current>(*def.ocean->current, def.ocean->water.depth);
+    try {
+      sim->addModel(std::make_unique<hydro::CoefficientLoads>(def.flow_loads, sim->world(), wind, current));
+    } catch (const Error& e) {
+      throw Error(def.file.string() + ": wind_loads/current_loads: " + e.what());
+    }
+  }
+  if (def.mooring) {
+    try {
+      sim->addModel(std::make_unique<station::Mooring>(*def.mooring, sim->world(), def.simulation.dt));
+    } catch (const Error& e) {
+      throw Error(def.file.string() + ": mooring: " + e.what());
+    }
+  }
+  crane::LiftingGear* gear = nullptr;
   if (def.lifting) {
     try {
-      auto gear = std::make_unique<crane::LiftingGear>(*def.lifting, sim->world(), def.simulation.dt);
-      if (!def.operation.empty()) sim->addInspector(std::make_unique<crane::OperationScript>(def.operation, *gear));
-      sim->addModel(std::move(gear));
+      auto model = std::make_unique<crane::LiftingGear>(*def.lifting, sim->world(), def.simulation.dt);
+      gear = model.get();
+      sim->addModel(std::move(model));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": lifting: " + e.what());
+    }
+  }
+  // after every body exists: a sea fastening holds the relative pose it starts in
+  crane::Couplings* couplings = nullptr;
+  if (def.couplings) {
+    try {
+      auto model = std::make_unique<crane::Couplings>(*def.couplings, sim->world(), def.simulation.dt);
+      couplings = model.get();
+      sim->addModel(std::move(model));
+    } catch (const Error& e) {
+      throw Error(def.file.string() + ": couplings: " + e.what());
+    }
+  }
+  if (!def.operation.empty()) {
+    try {
+      sim->addInspector(std::make_unique<crane::OperationScript>(def.operation, gear, couplings));
+    } catch (const Error& e) {
+      throw Error(def.file.string() + ": " + e.what());
     }
   }
   try {

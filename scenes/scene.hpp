@@ -11,11 +11,14 @@
 #include "engine/body_def.hpp"
 #include "engine/simulation.hpp"
 #include "engine/world.hpp"
+#include "crane/couplings.hpp"
+#include "hydro/coefficient_loads.hpp"
 #include "hydro/hydro_forces.hpp"
 #include "hydro/ocean.hpp"
 #include "render/run_video.hpp"
 #include "scenes/environment.hpp"
 #include "scenes/operations.hpp"
+#include "station/mooring.hpp"
 
 namespace moonpool::scene {
 
@@ -34,9 +37,13 @@ struct SceneDef {
   std::vector<Vec3> colours;                              // per body, for rendering
   render::VideoDef video;
   std::optional<crane::LiftingGearDef> lifting;
+  std::optional<crane::CouplingsDef> couplings;  // cones, grippers, bumpers, arms, springs, fastenings
   ContactMonitorDef contacts;  // all pairs by default
   std::vector<CriterionDef> criteria;
   std::vector<crane::ActionDef> operation;  // the operation script
+  std::optional<station::MooringDef> mooring;           // mooring lines and stiffnesses
+  std::optional<hydro::WindDef> wind;                    // environment.wind
+  std::vector<hydro::CoefficientLoadDef> flow_loads;     // every body's wind_loads and current_loads
 };
 
 // What the renderer draws of a scene: its bodies' meshes and colours, and its sea.

@@ -4,5 +4,5 @@ add_library(moonpool_crane
   lifting_gear.cpp
   operation.cpp
   winch.cpp)
-target_link_libraries(moonpool_crane PUBLIC moonpool_engine)
+target_link_libraries(moonpool_crane PUBLIC moonpool_engine moonpool_station)
 moonpool_warnings(moonpool_crane)

@@ -184,8 +184,9 @@ std::vector<crane::ActionDef> readOperation(Reader& parent, const std::string& k
     }
     const bool winch = a.has("winch"), slew = a.has("slew"), luff = a.has("luff");
     const bool heave = a.has("heave_compensation"), release = a.has("release"), engage = a.has("engage");
-    if (int(winch) + int(slew) + int(luff) + int(heave) + int(release) + int(engage) != 1)
-      a.fail("", "an action does one thing: winch, slew, luff, heave_compensation, release or engage");
+    const bool setpoint = a.has("setpoint");
+    if (int(winch) + int(slew) + int(luff) + int(heave) + int(release) + int(engage) + int(setpoint) != 1)
+      a.fail("", "an action does one thing: winch, slew, luff, heave_compensation, release, engage or setpoint");
     if (winch) {
       d.kind = crane::ActionKind::WinchSpeed;
       d.target = a.text("winch", "");
@@ -203,6 +204,15 @@ std::vector<crane::ActionDef> readOperation(Reader& parent, const std::string& k
       d.target = a.text("heave_compensation", "");
       if (!a.has("on")) a.fail("", "a heave_compensation action needs on: true or false");
       d.on = a.flag("on", true);
+    } else if (setpoint) {
+      // a vessel's DP setpoint: where B's origin goes and the heading it takes
+      d.kind = crane::ActionKind::Setpoint;
+      d.target = a.text("setpoint", "");
+      const std::vector<double> xy = a.numbers("position");
+      if (xy.size() != 2) a.fail(a.has("position") ? "position" : "", "a setpoint action needs position: [x, y] [m]");
+      const auto heading = a.quantity("heading", "heading_deg", kDeg);
+      if (!heading) a.fail("", "a setpoint action needs heading / heading_deg");
+      d.setpoint = Vec3(xy[0], xy[1], *heading);
     } else {
       d.kind = release ? crane::ActionKind::Release : crane::ActionKind::Engage;
       d.target = a.text(release ? "release" : "engage", "");

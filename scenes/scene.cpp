@@ -11,6 +11,7 @@
 #include "scenes/environment.hpp"
 #include "scenes/couplings.hpp"
 #include "scenes/mooring.hpp"
+#include "scenes/positioning.hpp"
 #include "scenes/reader.hpp"
 #include "scenes/wind.hpp"
 
@@ -267,11 +268,25 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     Reader c = r.map("couplings");
     def.couplings = readCouplings(c);
   }
+  def.positioning = readPositioning(r);
+  for (const station::DynamicPositioningDef& d : def.positioning) {
+    // the fed-forward wind is the vessel's own wind load
+    if (d.wind_source.empty()) continue;
+    const bool has_load = std::any_of(def.flow_loads.begin(), def.flow_loads.end(), [&](const hydro::CoefficientLoadDef& l) {
+      return l.body == d.vessel && (hydro::FlowKind::wind == l.flow ? "wind" : "current") == d.wind_source;
+    });
+    if (!has_load)
+      r.fail("dynamic_positioning", "vessel '" + d.vessel + "' feeds forward '" + d.wind_source +
+                                        "', but has no " + d.wind_source + "_loads of that source (wind or current)");
+  }
   def.operation = readOperation(r, "operation");
   for (const crane::ActionDef& a : def.operation) {
     const bool on_couplings = a.kind == crane::ActionKind::Release || a.kind == crane::ActionKind::Engage;
-    if (!on_couplings && !def.lifting) r.fail("operation", "the operation script moves lifting gear: add lifting:");
+    const bool on_dp = a.kind == crane::ActionKind::Setpoint;
+    if (!on_couplings && !on_dp && !def.lifting) r.fail("operation", "the operation script moves lifting gear: add lifting:");
     if (on_couplings && !def.couplings) r.fail("operation", "the action '" + a.name + "' acts on a coupling: add couplings:");
+    if (on_dp && def.positioning.empty())
+      r.fail("operation", "the action '" + a.name + "' moves a DP setpoint: add dynamic_positioning:");
   }
   if (r.has("video")) {
     Reader v = r.map("video");
@@ -375,6 +390,26 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
       throw Error(def.file.string() + ": wind_loads/current_loads: " + e.what());
     }
   }
+  station::DynamicPositioning* positioning = nullptr;
+  if (!def.positioning.empty()) {
+    std::vector<station::DynamicPositioningDef> defs = def.positioning;
+    const Simulation* run = sim.get();
+    for (station::DynamicPositioningDef& d : defs) {
+      if (d.wind_source.empty()) continue;
+      const BodyId vessel = sim->world().find(d.vessel);
+      d.wind_feedforward = [run, vessel, source = d.wind_source](double) {
+        const Wrench& w = run->wrench(source, vessel);
+        return Vec3(w.F_W.x(), w.F_W.y(), w.M_W.z());
+      };
+    }
+    try {
+      auto model = std::make_unique<station::DynamicPositioning>(defs, sim->world(), def.simulation.dt);
+      positioning = model.get();
+      sim->addModel(std::move(model));
+    } catch (const Error& e) {
+      throw Error(def.file.string() + ": dynamic_positioning: " + e.what());
+    }
+  }
   if (def.mooring) {
     try {
       sim->addModel(std::make_unique<station::Mooring>(*def.mooring, sim->world(), def.simulation.dt));
@@ -405,7 +440,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
   }
   if (!def.operation.empty()) {
     try {
-      sim->addInspector(std::make_unique<crane::OperationScript>(def.operation, gear, couplings));
+      sim->addInspector(std::make_unique<crane::OperationScript>(def.operation, crane::ScriptTargets{gear, couplings, positioning}));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": " + e.what());
     }

@@ -18,6 +18,7 @@
 #include "render/run_video.hpp"
 #include "scenes/environment.hpp"
 #include "scenes/operations.hpp"
+#include "station/dynamic_positioning.hpp"
 #include "station/mooring.hpp"
 
 namespace moonpool::scene {
@@ -42,6 +43,7 @@ struct SceneDef {
   std::vector<CriterionDef> criteria;
   std::vector<crane::ActionDef> operation;  // the operation script
   std::optional<station::MooringDef> mooring;           // mooring lines and stiffnesses
+  std::vector<station::DynamicPositioningDef> positioning;  // vessels on DP
   std::optional<hydro::WindDef> wind;                    // environment.wind
   std::vector<hydro::CoefficientLoadDef> flow_loads;     // every body's wind_loads and current_loads
 };

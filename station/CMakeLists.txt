@@ -1,5 +1,7 @@
 add_library(moonpool_station
   catenary.cpp
-  mooring.cpp)
+  dynamic_positioning.cpp
+  mooring.cpp
+  thrusters.cpp)
 target_link_libraries(moonpool_station PUBLIC moonpool_engine)
 moonpool_warnings(moonpool_station)

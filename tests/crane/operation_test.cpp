@@ -66,7 +66,7 @@ TEST(OperationScript, ReleasesAndEngagesAtTimes) {
   auto couplings = std::make_unique<Couplings>(def, sim->world(), dt);
   std::vector<ActionDef> actions = {at(1.0, ActionKind::Release, "hold"), at(0.5, ActionKind::Engage, "grip"),
                                     at(1.5, ActionKind::Release, "grip")};
-  sim->addInspector(std::make_unique<OperationScript>(actions, nullptr, couplings.get()));
+  sim->addInspector(std::make_unique<OperationScript>(actions, ScriptTargets{nullptr, couplings.get()}));
   sim->addModel(std::move(couplings));
   sim->finalize();
   std::vector<Event> events;
@@ -145,7 +145,7 @@ TEST(OperationScript, HeaveCompensationOnAndOffWhenConditionsHold) {
   on.on = true;
   ActionDef off = at(3.0, ActionKind::HeaveCompensation, "main");
   off.on = false;
-  sim->addInspector(std::make_unique<OperationScript>(std::vector<ActionDef>{on, off}, gear.get(), couplings.get()));
+  sim->addInspector(std::make_unique<OperationScript>(std::vector<ActionDef>{on, off}, ScriptTargets{gear.get(), couplings.get()}));
   sim->addModel(std::move(couplings));
   sim->addModel(std::move(gear));
   sim->finalize();
@@ -204,7 +204,7 @@ TEST(OperationScript, ErrorsNameTheAction) {
   Couplings couplings(def, world, 0.01);
   auto error = [&](std::vector<ActionDef> actions, LiftingGear* gear, Couplings* c) {
     try {
-      OperationScript script(std::move(actions), gear, c);
+      OperationScript script(std::move(actions), ScriptTargets{gear, c});
     } catch (const Error& e) {
       return std::string(e.what());
     }
@@ -240,6 +240,49 @@ TEST(OperationScript, ErrorsNameTheAction) {
             std::string::npos);
   EXPECT_NE(error({at(1, ActionKind::WinchSpeed, "spare")}, &gear, nullptr).find("action 'winch_speed spare'"),
             std::string::npos);
+}
+
+TEST(OperationScript, MovesADpSetpoint) {
+  const double dt = 0.05;
+  SimulationSettings settings;
+  settings.dt = dt;
+  settings.duration = 1e6;
+  settings.output_interval = dt;
+  settings.gravity = 0.0;  // a vessel in the horizontal plane
+  auto sim = std::make_unique<Simulation>(settings, WorldSettings{});
+  // a 1000 t vessel on two azimuth thrusters, critically damped surge of 50 s period
+  const double m = 1e6, w = 2 * kPi / 50.0;
+  const BodyId vessel = addMass(sim->world(), "vessel", m, Vec3::Zero());
+  station::DynamicPositioningDef dp;
+  dp.vessel = "vessel";
+  dp.surge = {m * w * w, 0.0, 2 * m * w};
+  dp.sway = dp.surge;
+  dp.yaw = {m * w * w, 0.0, 2 * m * w};
+  for (double x : {-10.0, 10.0}) {
+    station::ThrusterDef t;
+    t.name = x < 0 ? "aft" : "fore";
+    t.p_VT = Vec3(x, 0, 0);
+    t.max_thrust = 1e7;
+    dp.thrusters.push_back(t);
+  }
+  auto positioning = std::make_unique<station::DynamicPositioning>(std::vector{dp}, sim->world(), dt);
+  ActionDef move = at(10.0, ActionKind::Setpoint, "vessel");
+  move.setpoint = Vec3(5.0, 0.0, 0.0);
+  sim->addInspector(std::make_unique<OperationScript>(std::vector{move}, ScriptTargets{nullptr, nullptr, positioning.get()}));
+  sim->addModel(std::move(positioning));
+  sim->finalize();
+  double x_before = 0.0;
+  std::vector<Event> events;
+  while (sim->time() < 400.0 - 1e-9) {
+    sim->step();
+    if (sim->time() < 10.0) x_before = std::max(x_before, std::abs(sim->world().X_WB(vessel).translation().x()));
+    for (Event& e : sim->takeEvents()) events.push_back(e);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].values.at(0).first, "setpoint_x_m");
+  EXPECT_EQ(x_before, 0.0);  // on station until the action: nothing pushes it
+  // critically damped: after 390 s (7.8 periods) e^(-w t)(1 + w t) leaves 2e-20 of the 5 m step
+  EXPECT_NEAR(sim->world().X_WB(vessel).translation().x(), 5.0, 1e-6);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 
 add_library(moonpool_hydro
+  bem/green_function.cpp
   added_mass.cpp
   capytaine_reader.cpp
   coefficient_loads.cpp

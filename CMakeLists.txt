@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(MOONPOOL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MOONPOOL_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 
 find_package(PkgConfig REQUIRED)
 # bullet-float64 is Debian's double-precision build; CMake's FindBullet would silently pick the
@@ -20,6 +21,14 @@ find_package(assimp 5.2 CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+
+# ./moonpool builds on the machine that runs it: its vector units make the panel method's dense
+# complex LU 4-5x faster. The whole project at once (Eigen's fixed-size types must have one
+# alignment in every translation unit); AVX-512 is left out (GCC 12 warns inside its headers, and
+# it brings no gain here).
+if(MOONPOOL_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
 
 # warnings for our own targets only
 function(moonpool_warnings target)

@@ -2,6 +2,7 @@ add_executable(moonpool
   main.cpp
   bench.cpp
   hydro_command.cpp
+  hydro_solve.cpp
   progress.cpp
   run.cpp)
 target_link_libraries(moonpool PRIVATE moonpool_scenes CLI11::CLI11)

@@ -9,6 +9,7 @@
 
 #include "cli/bench.hpp"
 #include "cli/hydro_command.hpp"
+#include "cli/hydro_solve.hpp"
 #include "cli/run.hpp"
 #include "engine/error.hpp"
 #include "scenes/catalog.hpp"
@@ -70,6 +71,9 @@ int main(int argc, char** argv) {
   inspect_cmd->add_option("--csv", inspect_csv, "also write the coefficient tables as CSV into this folder");
   inspect_cmd->add_option("--rho", inspect.rho, "density of the run when the set has no .out [kg/m^3]");
   inspect_cmd->add_option("--g", inspect.g, "gravity of the run when the set has no .out [m/s^2]");
+  cli::HydroSolveRequest solve_req;
+  cli::HydroGenerateRequest generate_req;
+  const auto solve_cmds = cli::addHydroSolveCommands(*hydro_cmd, solve_req, generate_req);
   std::string bench_db;
   auto* bench_cmd = app.add_subcommand("bench", "run the benchmark scenes and kernels and print figures");
   bench_cmd->add_option("--database", bench_db,
@@ -103,6 +107,8 @@ int main(int argc, char** argv) {
       if (!inspect_csv.empty()) inspect.csv = inspect_csv;
       return cli::hydroInspect(inspect);
     }
+    if (*solve_cmds.solve) return cli::hydroSolve(solve_req);
+    if (*solve_cmds.generate) return cli::hydroGenerate(generate_req);
     if (*bench_cmd) {
       // the public sphere database beside a development checkout, when nothing else is given
       const std::filesystem::path fallback =

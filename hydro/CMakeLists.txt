@@ -2,6 +2,12 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 
 add_library(moonpool_hydro
   bem/green_function.cpp
+  bem/hull_generators.cpp
+  bem/mesh_formats.cpp
+  bem/panel_mesh.cpp
+  bem/rankine.cpp
+  bem/solve_cache.cpp
+  bem/solver.cpp
   added_mass.cpp
   capytaine_reader.cpp
   coefficient_loads.cpp
@@ -20,6 +26,7 @@ add_library(moonpool_hydro
   spectrum.cpp
   state_space.cpp
   wamit_reader.cpp
+  wamit_writer.cpp
   waves.cpp
   wetted_surface.cpp
   wind.cpp)

@@ -171,7 +171,8 @@ TEST(Catenary, SuspendedShapeEndsAtTheFairlead) {
   const CatenarySolution s = solveCatenary(l, p.x(), p.y());
   const auto shape = catenaryShape(l, s, p.x(), p.y(), 30);
   ASSERT_EQ(shape.size(), 30u);
-  EXPECT_EQ(shape.front(), Eigen::Vector2d(0, 0));
+  // the anchor: the shape's formula at s = 0 cancels to round-off of the line's length scale
+  EXPECT_NEAR(shape.front().norm(), 0.0, 1e-12 * l.length);
   EXPECT_NEAR(shape.back().x(), p.x(), 1e-8 * p.x());  // solver tolerance
   EXPECT_NEAR(shape.back().y(), p.y(), 1e-8 * p.x());
 }

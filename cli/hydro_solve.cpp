@@ -109,13 +109,6 @@ void set(double& field, double value) {
 
 }  // namespace
 
-fs::path defaultBemCacheDir() {
-  if (const char* m = std::getenv("MOONPOOL_CACHE"); m && *m) return fs::path(m) / "bem";
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "moonpool" / "bem";
-  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "moonpool" / "bem";
-  return fs::path(".moonpool-cache") / "bem";
-}
-
 std::vector<double> parseValues(const std::string& spec, const std::string& what) {
   std::vector<std::string> parts;
   const char sep = spec.find(':') != std::string::npos ? ':' : ',';
@@ -217,7 +210,7 @@ int hydroSolve(const HydroSolveRequest& req) {
     body.p_cog = p_cog;
     bodies.push_back(std::move(body));
   }
-  const fs::path cache = req.cache.empty() ? defaultBemCacheDir() : req.cache;
+  const fs::path cache = req.cache.empty() ? bem::defaultCacheDir() : req.cache;
 
   g_solve_stop.store(false);
   std::signal(SIGINT, onSolveSignal);

@@ -25,7 +25,7 @@ struct HydroSolveRequest {
   std::vector<double> cog;           // centre of gravity x,y,z [m]; default the reference point
   std::filesystem::path out = ".";   // where NAME.1 .3 .hst .out are written
   std::string name;                  // NAME; default the first mesh's stem
-  std::filesystem::path cache;       // default defaultBemCacheDir()
+  std::filesystem::path cache;       // default hydro::bem::defaultCacheDir()
   double rho = 1025.0;               // [kg/m^3]
   double g = 9.81;                   // [m/s^2]
 };
@@ -54,9 +54,6 @@ HydroSolveCommands addHydroSolveCommands(CLI::App& hydro, HydroSolveRequest& sol
 int hydroSolve(const HydroSolveRequest& req);
 int hydroGenerate(const HydroGenerateRequest& req);
 
-// $MOONPOOL_CACHE/bem, else $XDG_CACHE_HOME/moonpool/bem, else $HOME/.cache/moonpool/bem,
-// else .moonpool-cache/bem
-std::filesystem::path defaultBemCacheDir();
 
 // "a,b,c" or "min:max:count" (count >= 2 equal steps, min and max included); throws Error
 // naming `what` on anything else

@@ -1,15 +1,23 @@
 #include "scenes/environment.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 
 #include "engine/error.hpp"
 #include "engine/mesh_io.hpp"
+#include "hydro/bem/hull_generators.hpp"
+#include "hydro/bem/mesh_formats.hpp"
+#include "hydro/bem/solve_cache.hpp"
 #include "hydro/hydrostatics.hpp"
 
 namespace moonpool::scene {
 namespace {
+
+namespace bem = hydro::bem;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -56,6 +64,189 @@ hydro::WaveSystemDef readWaveSystem(Reader& r) {
   }
   r.failOn(problems);
   return w;
+}
+
+// the BEM cache of `moonpool hydro solve`: $MOONPOOL_CACHE/bem, else $XDG_CACHE_HOME/moonpool/bem,
+// else $HOME/.cache/moonpool/bem, else .moonpool-cache/bem
+// solve.omega: a list [w1, w2, ...] or {min, max, count} (count equal steps, both ends included,
+// computed as the command computes min:max:count, so both give the same cache key); by default
+// the command's 0.1 to 3 rad/s in 40 steps
+std::vector<double> readOmegas(Reader& s) {
+  const Node* n = s.node("omega");
+  std::vector<double> omegas;
+  if (!n || n->kind == Node::Kind::Map) {
+    Reader o = s.map("omega");
+    const double lo = o.number("min", 0.1);
+    const double hi = o.number("max", 3.0);
+    const long count = o.integer("count", 40);
+    o.require("min", lo > 0.0, "> 0 [rad/s]");
+    o.require("max", hi > lo, "> min [rad/s]");
+    o.require("count", count >= 2, ">= 2");
+    o.finish();
+    for (long i = 0; i < count; ++i)
+      omegas.push_back(i == count - 1 ? hi : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(count - 1));
+    return omegas;
+  }
+  omegas = s.numbers("omega");
+  if (omegas.empty()) s.fail("omega", "expected a list of frequencies [rad/s] or {min, max, count}");
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    s.require("omega", omegas[i] > 0.0, "> 0 [rad/s] (every frequency)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (omegas[j] == omegas[i]) s.fail("omega", "the frequency " + std::to_string(omegas[i]) + " rad/s is given twice");
+  }
+  return omegas;
+}
+
+// solve.hull: a parametric hull of hydro/bem/hull_generators.hpp, its immersed panels
+bem::PanelMesh readGeneratedHull(Reader& h, const std::string& name) {
+  const std::string kind = h.choice("kind", {"box", "sphere", "ellipsoid", "ship", "catamaran", "spar"}, "box");
+  bem::Hull hull;
+  const auto make = [&](auto def, auto generator) -> bem::Hull {
+    h.finish();
+    h.failOn(def.validate());
+    try {
+      return generator(def, name);
+    } catch (const Error& e) {
+      h.fail("", e.what());
+    }
+  };
+  if (kind == "box") {
+    bem::BoxBargeDef d;
+    d.length = h.number("length", d.length);
+    d.beam = h.number("beam", d.beam);
+    d.draft = h.number("draft", d.draft);
+    d.depth = h.number("depth", d.depth);
+    d.panel_size = h.number("panel_size", d.panel_size);
+    hull = make(d, bem::makeBoxBargeHull);
+  } else if (kind == "sphere") {
+    bem::SphereDef d;
+    d.radius = h.number("radius", d.radius);
+    d.centre_z = h.number("centre_z", d.centre_z);
+    d.panel_size = h.number("panel_size", d.panel_size);
+    hull = make(d, bem::makeSphereHull);
+  } else if (kind == "ellipsoid") {
+    bem::EllipsoidDef d;
+    d.semi_axes = h.vec3("semi_axes", d.semi_axes);
+    d.centre_z = h.number("centre_z", d.centre_z);
+    d.panel_size = h.number("panel_size", d.panel_size);
+    hull = make(d, bem::makeEllipsoidHull);
+  } else if (kind == "ship" || kind == "catamaran") {
+    bem::CatamaranDef cat;
+    bem::MonohullDef d = kind == "ship" ? bem::MonohullDef{} : cat.demihull;
+    d.length = h.number("length", d.length);
+    d.beam = h.number("beam", d.beam);
+    d.draft = h.number("draft", d.draft);
+    d.depth = h.number("depth", d.depth);
+    d.block_coefficient = h.number("block_coefficient", d.block_coefficient);
+    d.panel_size = h.number("panel_size", d.panel_size);
+    if (kind == "ship") {
+      hull = make(d, bem::makeMonohullHull);
+    } else {
+      cat.demihull = d;
+      cat.spacing = h.number("spacing", cat.spacing);
+      cat.deck_thickness = h.number("deck_thickness", cat.deck_thickness);
+      hull = make(cat, bem::makeCatamaranHull);
+    }
+  } else {
+    bem::SparDef d;
+    d.diameter = h.number("diameter", d.diameter);
+    d.draft = h.number("draft", d.draft);
+    d.freeboard = h.number("freeboard", d.freeboard);
+    d.top_diameter = h.number("top_diameter", d.top_diameter);
+    d.plate_diameter = h.number("plate_diameter", d.plate_diameter);
+    d.plate_thickness = h.number("plate_thickness", d.plate_thickness);
+    d.panel_size = h.number("panel_size", d.panel_size);
+    hull = make(d, bem::makeSparHull);
+  }
+  return std::move(hull.immersed);
+}
+
+// hydro.database.solve: the body's database by the panel method, from the BEM cache when it
+// holds it, else solved (with progress on stderr) and cached; the cached WAMIT set's file. The
+// mesh is in the BEM frame R (database.origin and rpy place it in B); the motion reference
+// point is R's origin and the centre of gravity and mass are the body's.
+std::filesystem::path solveDatabase(Reader& s, const BodyDef& body, const Pose& X_BR, double rho, double g) {
+  if (s.has("mesh") == s.has("hull"))
+    s.fail("", "a solve needs either mesh: (a .gdf, .dat, STL, OBJ, ... file in the BEM frame) or hull: (a generator)");
+  const std::vector<double> omegas = readOmegas(s);
+  std::vector<double> headings = s.numbers("headings_deg");
+  if (headings.empty()) headings.push_back(0.0);
+  for (double& b : headings) b *= kDeg;
+  const bool lid = s.flag("lid", true);
+  const double lid_size = s.number("lid_size", 0.0);
+  s.require("lid_size", lid_size >= 0.0, ">= 0 [m] (0: the hull's mean panel size)");
+  bem::SolveSettings settings;
+  settings.rho = rho;
+  settings.g = g;
+  settings.use_symmetry = s.choice("symmetry", {"auto", "none"}, "auto") == "auto";
+
+  bem::BemBody b;
+  const std::string hull_key = s.has("mesh") ? "mesh" : "hull";
+  if (s.has("mesh")) {
+    const double scale = s.number("scale", 1.0);
+    s.require("scale", scale > 0.0, "> 0 [m per file unit]");
+    const std::filesystem::path file = s.path("mesh");
+    if (!std::filesystem::is_regular_file(file)) s.fail("mesh", "no such file: " + file.string());
+    try {
+      b.mesh = bem::readPanelMesh(file, scale);
+    } catch (const Error& e) {
+      s.fail("mesh", e.what());
+    }
+  } else {
+    Reader h = s.map("hull");
+    b.mesh = readGeneratedHull(h, body.name);
+  }
+  s.finish();
+  // the body's name names the database body and enters the cache key, so two bodies with the
+  // same hull get a database file each (one database body each, as scene.cpp maps them)
+  b.mesh.name = body.name;
+  if (b.mesh.panels.empty()) s.fail(hull_key, "the hull has no panels below the waterline z = 0");
+  const bem::MeshReport report = bem::checkMesh(b.mesh, *std::max_element(omegas.begin(), omegas.end()), g);
+  for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s: %s\n", s.keyPath(hull_key).c_str(), w.c_str());
+  if (!report.errors.empty()) {
+    std::string msg;
+    for (const auto& e : report.errors) msg += (msg.empty() ? "" : "; ") + e;
+    s.fail(hull_key, msg);
+  }
+  if (lid) {
+    // mean panel size: the side of a square of the hull's mean panel area
+    double area = 0.0;
+    for (const bem::Panel& p : b.mesh.panels) area += p.area;
+    const double size = lid_size > 0.0 ? lid_size : std::sqrt(area / static_cast<double>(b.mesh.panels.size()));
+    try {
+      bem::addLid(b.mesh, size);
+    } catch (const Error& e) {
+      s.fail("lid", e.what());
+    }
+  }
+  const MassProperties mp = massProperties(body);
+  b.p_cog = X_BR.inverse() * mp.p_BCg;
+  b.mass = mp.mass;
+
+  const std::string where = s.path();
+  bem::CachedSolve result;
+  try {
+    // a line when a solve is needed, then one per frequency at most every 10 s (and the last)
+    double last = 0.0;
+    result = bem::solveCached({b}, settings, omegas, headings, bem::defaultCacheDir(), [&](const bem::CacheProgress& p) {
+      if (p.omega == 0.0) {
+        if (p.cached < p.total)
+          std::fprintf(stderr, "%s: solving %d of %d frequencies (%d panels) into %s\n", where.c_str(),
+                       p.total - p.cached, p.total, static_cast<int>(b.mesh.panels.size()),
+                       bem::defaultCacheDir().string().c_str());
+        return;
+      }
+      if (p.done < p.total && p.elapsed - last < 10.0) return;
+      last = p.elapsed;
+      std::fprintf(stderr, "%s: frequency %d / %d (omega %.3f rad/s), %.0f s elapsed, %.0f s to go\n", where.c_str(),
+                   p.done, p.total, p.omega, p.elapsed, p.remaining);
+    });
+  } catch (const Error& e) {
+    s.fail("", e.what());
+  }
+  for (const std::filesystem::path* f : {&result.wamit.out, &result.wamit.radiation, &result.wamit.hydrostatics})
+    if (!f->empty()) return *f;
+  s.fail("", "the cache folder " + result.folder.string() + " holds no WAMIT set");
 }
 
 }  // namespace
@@ -115,11 +306,18 @@ hydro::HydroBodyDef readHydroBody(Reader& r, const BodyDef& body, double rho, do
   if (r.has("database")) {
     Reader d = r.map("database");
     DatabaseLink l;
-    if (!d.has("file")) d.fail("", "a database needs file: (a WAMIT .1/.3/.hst/.out file or their stem)");
-    l.file = d.path("file");
-    l.body = static_cast<int>(d.integer("body", 0));
-    d.require("body", l.body >= 0, ">= 0 (the database body's index)");
+    if (d.has("file") == d.has("solve"))
+      d.fail("", "a database needs either file: (a WAMIT .1/.3/.hst/.out file or their stem) or solve: (a hull for "
+                 "the built-in panel method)");
     l.X_BR = makePose(d.vec3("origin", Vec3::Zero()), rotationFromRpy(d.quantity3("rpy", "rpy_deg", kDeg).value_or(Vec3::Zero())));
+    if (d.has("file")) {
+      l.file = d.path("file");
+      l.body = static_cast<int>(d.integer("body", 0));
+      d.require("body", l.body >= 0, ">= 0 (the database body's index)");
+    } else {
+      Reader s = d.map("solve");
+      l.file = solveDatabase(s, body, l.X_BR, rho, g);
+    }
     l.radiation = d.choice("radiation", {"convolution", "state_space"}, "convolution") == "state_space"
                       ? hydro::RadiationMethod::state_space
                       : hydro::RadiationMethod::convolution;

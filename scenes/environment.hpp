@@ -15,7 +15,9 @@ namespace moonpool::scene {
 // nullopt when the scene has no water (no environment.water and no body with hydro)
 std::optional<hydro::OceanDef> readOcean(Reader& env, bool needed);
 // A body's link to a frequency-domain database (hydro.database); bodies naming the same file
-// share one coupled radiation model.
+// share one coupled radiation model. With hydro.database.solve the built-in panel method
+// computes the database at load time into the BEM cache (hydro/bem/solve_cache.hpp), or finds
+// it there, and file is the cached WAMIT set.
 struct DatabaseLink {
   std::filesystem::path file;      // any file of the WAMIT set, or its stem
   int body = 0;                    // the database body this engine body is
@@ -28,7 +30,9 @@ struct DatabaseLink {
   std::optional<Vec3> equilibrium; // where R is at equilibrium (default: where it starts) [m]
 };
 
-// a body's hydro: section; the body's shapes give its mesh unless hydro.mesh is set
+// a body's hydro: section; the body's shapes give its mesh unless hydro.mesh is set. A
+// database.solve runs the panel method (a progress line on stderr when it solves), so this may
+// take as long as the solve.
 hydro::HydroBodyDef readHydroBody(Reader& r, const BodyDef& body, double rho, double g,
                                   std::optional<DatabaseLink>& link);
 

@@ -409,4 +409,11 @@ CachedSolve solveCached(const std::vector<BemBody>& bodies, const SolveSettings&
   return out;
 }
 
+fs::path defaultCacheDir() {
+  if (const char* m = std::getenv("MOONPOOL_CACHE"); m && *m) return fs::path(m) / "bem";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "moonpool" / "bem";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "moonpool" / "bem";
+  return fs::path(".moonpool-cache") / "bem";
+}
+
 }  // namespace moonpool::hydro::bem

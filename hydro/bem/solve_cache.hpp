@@ -52,6 +52,10 @@ std::string solveKey(const std::vector<BemBody>& bodies, const SolveSettings& se
 // headings [rad], from the cache where it holds them, else solved and cached. When *stop becomes
 // true the call returns after the frequency being solved is written (complete = false). Throws
 // Error on invalid input (and what the Solver throws) or when the cache cannot be written.
+// the user's solve cache: $MOONPOOL_CACHE/bem, else $XDG_CACHE_HOME/moonpool/bem, else
+// $HOME/.cache/moonpool/bem, else .moonpool-cache/bem
+std::filesystem::path defaultCacheDir();
+
 CachedSolve solveCached(const std::vector<BemBody>& bodies, const SolveSettings& settings,
                         const std::vector<double>& omegas, const std::vector<double>& headings,
                         const std::filesystem::path& cache_dir, const CacheProgressFn& progress = {},

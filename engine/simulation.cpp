@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -90,15 +91,18 @@ void Simulation::finalize() {
     for (int k = 0; k < 3; ++k)
       channels_.add(b + ".w" + xyz[k], "rad/s", std::string("angular velocity, ") + xyz[k] + " in W",
                     [this, id, k] { return world_.angularVelocityOut(id)[k]; });
-    for (std::size_t a = 0; a < accumulators_.size(); ++a) {
-      const std::string src = accumulators_[a].source();
+    // one channel per source: models of the same kind (two databases' radiation) add up
+    std::vector<std::string> sources;
+    for (const ForceAccumulator& a : accumulators_)
+      if (std::find(sources.begin(), sources.end(), a.source()) == sources.end()) sources.push_back(a.source());
+    for (const std::string& src : sources) {
       for (int k = 0; k < 3; ++k)
         channels_.add(b + "." + src + ".f" + xyz[k], "N", src + " force, " + xyz[k] + " in W",
-                      [this, a, i, k] { return accumulators_[a][i].F_W[k]; });
+                      [this, src, id, k] { return wrench(src, id).F_W[k]; });
       for (int k = 0; k < 3; ++k)
         channels_.add(b + "." + src + ".m" + xyz[k], "N m",
                       src + " moment about the centre of gravity, " + xyz[k] + " in W",
-                      [this, a, i, k] { return accumulators_[a][i].M_W[k]; });
+                      [this, src, id, k] { return wrench(src, id).M_W[k]; });
     }
     for (int k = 0; k < 3; ++k)
       channels_.add(b + ".contact.f" + xyz[k], "N", std::string("contact force of the last step, ") + xyz[k] + " in W",
@@ -112,10 +116,16 @@ void Simulation::finalize() {
   finalized_ = true;
 }
 
-const Wrench& Simulation::wrench(const std::string& source, BodyId body) const {
-  for (const ForceAccumulator& a : accumulators_)
-    if (a.source() == source) return a[body.index];
-  throw Error("no force source named '" + source + "'");
+Wrench Simulation::wrench(const std::string& source, BodyId body) const {
+  Wrench sum;
+  bool found = false;
+  for (const ForceAccumulator& a : accumulators_) {
+    if (a.source() != source) continue;
+    sum += a[body.index];
+    found = true;
+  }
+  if (!found) throw Error("no force source named '" + source + "'");
+  return sum;
 }
 
 void Simulation::computeForces() {

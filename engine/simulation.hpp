@@ -71,8 +71,9 @@ class Simulation {
   ChannelSet& channels() { return channels_; }
   const ChannelSet& channels() const { return channels_; }
 
-  // wrench of a named source on a body, last computed
-  const Wrench& wrench(const std::string& source, BodyId body) const;
+  // wrench of a named source on a body, last computed (summed over the models writing that
+  // source); throws Error on an unknown source
+  Wrench wrench(const std::string& source, BodyId body) const;
   const std::vector<ForceAccumulator>& accumulators() const { return accumulators_; }
   // sum of contact forces on each body during the last step
   const Wrench& contactWrench(BodyId body) const { return contact_[body.index]; }

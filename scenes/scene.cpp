@@ -398,7 +398,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
       if (d.wind_source.empty()) continue;
       const BodyId vessel = sim->world().find(d.vessel);
       d.wind_feedforward = [run, vessel, source = d.wind_source](double) {
-        const Wrench& w = run->wrench(source, vessel);
+        const Wrench w = run->wrench(source, vessel);
         return Vec3(w.F_W.x(), w.F_W.y(), w.M_W.z());
       };
     }

@@ -15,11 +15,9 @@ locked: [x, y, rz]
 friction: 0.6
 colour: [0.35, 0.4, 0.5]
 hydro:
-  buoyancy: mesh
-  froude_krylov: true
-  # 16 m panels: a sixth of the 100 m wave length at Tp 8 s for the incident-wave pressure
-  # (coarse for the short waves of the spectrum's tail, which hardly move these hulls), chosen so
-  # that the lift runs at 50x real time
-  panel_size: 16
-  # assumed: radiation damping as 10 % of critical in heave and pitch, 5 % in roll (no database yet)
-  damping: {fraction_of_critical: [0, 0, 0.1, 0.05, 0.1, 0]}
+  # the panel method's database of this hull (assets/hydro/README.md: box 122.45 x 30.5 m at
+  # 5.739 m draft, 720 + 495 panels, 40 frequencies): radiation (state-space fit), excitation,
+  # linear hydrostatics
+  database: {file: ../../assets/hydro/r1_barge.1}
+  # assumed: viscous roll damping, 5 % of critical (potential flow gives a barge little)
+  damping: {fraction_of_critical: [0, 0, 0, 0.05, 0, 0]}

@@ -12,11 +12,7 @@ shapes: [{type: box, size: [83, 44, 6.4], position: [0, 0, -0.8]}]
 locked: [x, y, rx, rz]
 colour: [0.85, 0.3, 0.2]
 hydro:
-  buoyancy: mesh
-  froude_krylov: true
-  # 16 m panels: a sixth of the 100 m wave length at Tp 8 s for the incident-wave pressure
-  # (coarse for the short waves of the spectrum's tail, which hardly move these hulls), chosen so
-  # that the lift runs at 50x real time
-  panel_size: 16
-  # assumed: heave and pitch radiation damping as 10 % of critical (no database yet)
-  damping: {fraction_of_critical: [0, 0, 0.1, 0, 0.1, 0]}
+  # the panel method's database of this hull (assets/hydro/README.md: box 83 x 44 m at 4 m draft,
+  # 820 + 665 panels, 40 frequencies): radiation (state-space fit of the Cummins kernel),
+  # excitation of every wave component, linear hydrostatics
+  database: {file: ../../assets/hydro/r1_crane_vessel.1}

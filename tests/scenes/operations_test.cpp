@@ -297,18 +297,19 @@ TEST(Operations, R2dLandingForceIsTheSoilsSpringMassImpact) {
     const double xd = v * e * (std::cos(wd * t) - zeta * w / wd * std::sin(wd * t));
     F = std::max(F, K * x + c * xd);
   }
-  // 10 %: the 15 t hook joins the impact through the slings, whose own period (0.13 s) is not
-  // far below the impact's, and the 9 soil points see the mud mat tilt slightly
-  EXPECT_NEAR(r.max("soil.force"), F, 0.1 * F) << "measured " << r.max("soil.force") << " N, spring-mass " << F
-                                                 << " N at " << v << " m/s";
-  RecordProperty("landing", std::to_string(v) + " m/s at " + std::to_string(t_land) + " s, peak " +
-                                std::to_string(r.max("soil.force")) + " N against " + std::to_string(F) + " N");
-  // the soil's first impact event carries the same landing: 1 %, its speed is the mud mat's
-  // points', the traced one the centre's
+  // the soil's first impact event is this landing: its speed within 1 % (the mud mat's points',
+  // the traced one the centre's); its peak within 10 % (the 15 t hook joins the impact through
+  // the slings, whose own period (0.13 s) is not far below the impact's, and the 9 soil points
+  // see the mud mat tilt slightly). Later bounces, as the vessel rises from the load it lost,
+  // are other impacts.
   const auto impacts = eventsOf(r, "bumper_impact");
   ASSERT_GE(impacts.size(), 1u);
+  const double peak = eventValue(impacts[0], "peak_force_N");
   EXPECT_NEAR(eventValue(impacts[0], "impact_speed_m_s"), v, 0.01 * v);
-  EXPECT_DOUBLE_EQ(eventValue(impacts[0], "peak_force_N"), r.max("soil.force"));
+  EXPECT_NEAR(peak, F, 0.1 * F) << "measured " << peak << " N, spring-mass " << F << " N at " << v << " m/s";
+  EXPECT_LE(peak, r.max("soil.force"));
+  RecordProperty("landing", std::to_string(v) + " m/s at " + std::to_string(t_land) + " s, first impact peak " +
+                                std::to_string(peak) + " N against " + std::to_string(F) + " N");
   EXPECT_EQ(r.text("criteria", "landing_force", "met"), "yes");
   EXPECT_EQ(r.text("criteria", "landing_speed", "met"), "yes");
 }

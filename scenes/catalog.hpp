@@ -20,6 +20,6 @@ std::vector<CatalogEntry> builtinScenes();
 std::filesystem::path resolveScene(const std::string& arg);
 
 // the scene `moonpool demo` runs
-inline constexpr const char* kDefaultScene = "splash_drop";
+inline constexpr const char* kDefaultScene = "r1_lift_off";
 
 }  // namespace moonpool::scene

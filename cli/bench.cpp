@@ -3,13 +3,22 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "engine/error.hpp"
 #include "engine/results.hpp"
 #include "render/run_video.hpp"
+#include "hydro/bem/hull_generators.hpp"
+#include "hydro/bem/panel_mesh.hpp"
+#include "hydro/bem/solver.hpp"
 #include "hydro/database_body.hpp"
 #include "hydro/state_space.hpp"
 #include "hydro/database_file.hpp"
@@ -21,8 +30,31 @@
 namespace moonpool::cli {
 namespace {
 
+namespace bem = hydro::bem;
+
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// one benchmark scene run without video, printed as a table row
+void benchRow(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+              const std::filesystem::path& tmp) {
+  const scene::SceneDef def = scene::loadScene(file, overrides);
+  auto sim = scene::buildSimulation(def);
+  sim->finalize();
+  RunOutput out(tmp / def.name, RunInfo{def.name, file.string(), def.sha256, def.seed, def.simulation.dt,
+                                        def.simulation.duration, def.simulation.output_interval},
+                sim->channels().all());
+  const RunStatus s = sim->run(&out);
+  if (s.state != "completed") throw Error(def.name + ": benchmark run " + s.state + ": " + s.reason);
+  std::printf("  %-24s %7d %8ld %10.3f %12.0f %10.1f %10.1f\n", def.name.c_str(), sim->world().bodyCount(),
+              s.steps, s.wall_time, s.steps / s.wall_time, s.simulated_time / s.wall_time, peakMemoryMiB());
+  std::fflush(stdout);
+}
+
+void tableHeader() {
+  std::printf("  %-24s %7s %8s %10s %12s %10s %10s\n", "scene", "bodies", "steps", "wall [s]", "steps/s", "RTF [x]",
+              "peak MiB");
 }
 
 void sceneBenchmarks() {
@@ -32,22 +64,30 @@ void sceneBenchmarks() {
     if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   std::printf("scenes (scenes/bench/):\n");
-  std::printf("  %-24s %7s %8s %10s %12s %10s %10s\n", "scene", "bodies", "steps", "wall [s]", "steps/s", "RTF [x]",
-              "peak MiB");
+  tableHeader();
   const auto tmp = std::filesystem::temp_directory_path() / ("moonpool-bench-" + std::to_string(::getpid()));
-  for (const auto& f : files) {
-    const scene::SceneDef def = scene::loadScene(f);
-    auto sim = scene::buildSimulation(def);
-    sim->finalize();
-    RunOutput out(tmp / def.name, RunInfo{def.name, f.string(), def.sha256, def.seed, def.simulation.dt,
-                                          def.simulation.duration, def.simulation.output_interval},
-                  sim->channels().all());
-    const RunStatus s = sim->run(&out);
-    if (s.state != "completed") throw Error(def.name + ": benchmark run " + s.state + ": " + s.reason);
-    std::printf("  %-24s %7d %8ld %10.3f %12.0f %10.1f %10.1f\n", def.name.c_str(), sim->world().bodyCount(),
-                s.steps, s.wall_time, s.steps / s.wall_time, s.simulated_time / s.wall_time, peakMemoryMiB());
-    std::fflush(stdout);
-  }
+  for (const auto& f : files) benchRow(f, {}, tmp);
+  std::filesystem::remove_all(tmp);
+}
+
+// the reference operations in their irregular seas (JONSWAP, 30 components, as the built-in
+// scenes have them), video off; target for R1: at least 50x real time on one core
+void operationBenchmarks() {
+  std::printf("operations (built-in scenes, JONSWAP sea, video off):\n");
+  tableHeader();
+  const auto tmp = std::filesystem::temp_directory_path() / ("moonpool-bench-ops-" + std::to_string(::getpid()));
+  for (const char* name : {"r1_lift_off", "r2b_splash_zone"})
+    benchRow(scene::resolveScene(name), {"video.enabled=false"}, tmp);
+  // R4 in sea state EC2 (seed 002 Table 7: Hs 1 m, Tp 10 s of its 7-12 s, wind 5 m/s with NPD
+  // gusts) lowering at WS3's 0.05 m/s from 200 s to 520 s: the first 600 s, impacts included
+  benchRow(scene::resolveScene("r4_turbine_mating"),
+           {"video.enabled=false", "simulation.duration=600", "environment.waves.hs=1", "environment.waves.tp=10",
+            "environment.waves.components=40", "environment.wind.speed=5", "environment.wind.gust=npd",
+            "operation.lower.speed=0.05", "operation.stop.at=520"},
+           tmp);
+  // R3 in its Table 3 sea (A1: 80 components, NPD gusts, current, two DP systems): 300 s of
+  // the one-hour run
+  benchRow(scene::resolveScene("r3_dual_vessel_lift"), {"video.enabled=false", "simulation.duration=300"}, tmp);
   std::filesystem::remove_all(tmp);
 }
 
@@ -153,13 +193,112 @@ void renderBenchmark() {
   std::filesystem::remove_all(tmp);
 }
 
+// a memory line of /proc/self/status ("VmRSS", "VmHWM") [MiB]; -1 when it cannot be read
+double procStatusMiB(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;  // in kB
+  return -1.0;
+}
+
+// lowers the process's peak resident set (VmHWM) to the current one (Linux clear_refs, value 5);
+// false when the kernel does not allow it
+bool resetPeakMemory() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// the box barge 80 x 10 x 5 m (hull panels, no lid) with the panel count closest to `target`:
+// the generator rounds each face to whole rows, so panel sizes around the one the immersed
+// area suggests are tried in 1 % steps
+bem::PanelMesh bargeWithPanels(int target) {
+  const double area = 80.0 * 10.0 + 2.0 * 5.0 * (80.0 + 10.0);  // immersed [m^2]
+  const double guess = std::sqrt(area / target);
+  const auto miss = [target](const bem::PanelMesh& m) { return std::abs(static_cast<int>(m.panels.size()) - target); };
+  bem::PanelMesh best;
+  for (int i = -15; i <= 15; ++i) {
+    const bem::BoxBargeDef def{80.0, 10.0, 5.0, 8.0, guess * (1.0 + 0.01 * i)};
+    bem::PanelMesh mesh = bem::makeBoxBargeHull(def).immersed;
+    if (best.panels.empty() || miss(mesh) < miss(best)) best = std::move(mesh);
+  }
+  return best;
+}
+
+// the same mesh moved `dx` [m] along x: the body is unchanged but the plane x = 0 is no longer
+// a symmetry plane, so the solver uses y = 0 alone
+bem::PanelMesh shiftedAlongX(const bem::PanelMesh& mesh, double dx) {
+  bem::PanelMesh out;
+  out.name = mesh.name;
+  for (const bem::Panel& p : mesh.panels) {
+    std::array<Vec3, 4> v = p.vertices;
+    for (Vec3& x : v) x.x() += dx;
+    out.panels.push_back(bem::makePanel(v, p.lid));
+  }
+  return out;
+}
+
+// panel method: seconds per frequency (assembly and LU apart) and peak memory of one solve at
+// about 1000, 2000 and 4000 panels, with both symmetry planes, one, and none (one thread, one
+// heading); target: 2000 panels with one plane in at most 1 s per frequency. Each solver first
+// solves a neighbouring frequency, which builds its wave-term table, so the timed frequency
+// shows the cost every further frequency has.
+void panelMethodBenchmark() {
+  const double omega = 1.0;  // [rad/s], near the barge's heave resonance
+  const std::vector<double> headings{0.0};
+  const bool peak_resettable = resetPeakMemory();
+  std::printf("panel method (box barge 80 x 10 x 5 m, hull panels, omega = %.1f rad/s, 1 heading, 1 thread):\n", omega);
+  std::printf("  %7s %7s %14s %10s %9s %9s %9s %10s %10s\n", "panels", "planes", "systems", "assembly", "LU",
+              "rest", "total", "peak MiB", "LU MiB");
+  for (int target : {1000, 2000, 4000}) {
+    const bem::PanelMesh both = bargeWithPanels(target);
+    struct Case {
+      bem::PanelMesh mesh;
+      bool symmetry;
+    };
+    const std::vector<Case> cases{{both, true}, {shiftedAlongX(both, 10.0), true}, {both, false}};
+    for (const Case& c : cases) {
+      bem::BemBody body;
+      body.mesh = c.mesh;
+      bem::SolveSettings settings;
+      settings.use_symmetry = c.symmetry;
+      settings.threads = 1;
+      const bem::Solver solver({body}, settings);
+      solver.solve(0.9 * omega, headings);
+      resetPeakMemory();
+      const double rss0 = procStatusMiB("VmRSS");
+      const bem::FrequencyResult r = solver.solve(omega, headings);
+      const double peak = procStatusMiB("VmHWM") - rss0;
+      const bem::SystemInfo info = solver.systemInfo();
+      // the complex matrices factorised: one of unknowns^2 per decoupled system
+      const double lu_mib =
+          info.systems * 16.0 * info.unknowns * static_cast<double>(info.unknowns) / (1024.0 * 1024.0);
+      const std::string systems = std::to_string(info.systems) + " x " + std::to_string(info.unknowns);
+      const double total = r.assembly_seconds + r.lu_seconds + r.solve_seconds;
+      std::printf("  %7d %7d %14s %9.3fs %8.3fs %8.3fs %8.3fs ", info.panels, info.symmetry_planes, systems.c_str(),
+                  r.assembly_seconds, r.lu_seconds, r.solve_seconds, total);
+      if (peak_resettable)
+        std::printf("%10.1f %10.1f\n", peak, lu_mib);
+      else
+        std::printf("%10s %10.1f\n", "n/a", lu_mib);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("  (one plane: the same barge moved 10 m along x, so only y = 0 mirrors it; peak MiB: the rise of the\n"
+              "  resident set during the timed solve, VmHWM after it less VmRSS before; LU MiB: the factorised\n"
+              "  matrices alone)\n");
+}
 }  // namespace
 
 int bench(const std::filesystem::path& database) {
   sceneBenchmarks();
+  operationBenchmarks();
   waveBenchmark();
   clippingBenchmark();
   radiationBenchmark(database);
+  panelMethodBenchmark();
   renderBenchmark();
   return 0;
 }

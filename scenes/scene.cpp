@@ -10,6 +10,7 @@
 #include "hydro/database_file.hpp"
 #include "scenes/environment.hpp"
 #include "scenes/couplings.hpp"
+#include "scenes/mating.hpp"
 #include "scenes/mooring.hpp"
 #include "scenes/positioning.hpp"
 #include "scenes/reader.hpp"
@@ -263,6 +264,10 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     Reader m = r.map("mooring");
     def.mooring = readMooring(m, def.ocean->water.density, s.gravity);
   }
+  if (r.has("mating")) {
+    Reader m = r.map("mating");
+    def.mating = readMating(m);
+  }
   def.criteria = readCriteria(r, "criteria");
   if (r.has("couplings")) {
     Reader c = r.map("couplings");
@@ -449,6 +454,13 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
     sim->addInspector(std::make_unique<ContactMonitor>(sim->world(), def.contacts));
   } catch (const Error& e) {
     throw Error(def.file.string() + ": contacts: " + e.what());
+  }
+  if (def.mating) {
+    try {
+      sim->addInspector(std::make_unique<crane::MatingMonitor>(sim->world(), *def.mating));
+    } catch (const Error& e) {
+      throw Error(def.file.string() + ": mating: " + e.what());
+    }
   }
   if (!def.criteria.empty()) sim->addInspector(std::make_unique<Criteria>(def.criteria));
   return sim;

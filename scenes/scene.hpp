@@ -12,6 +12,7 @@
 #include "engine/simulation.hpp"
 #include "engine/world.hpp"
 #include "crane/couplings.hpp"
+#include "crane/mating.hpp"
 #include "hydro/coefficient_loads.hpp"
 #include "hydro/hydro_forces.hpp"
 #include "hydro/ocean.hpp"
@@ -44,6 +45,7 @@ struct SceneDef {
   std::vector<crane::ActionDef> operation;  // the operation script
   std::optional<station::MooringDef> mooring;           // mooring lines and stiffnesses
   std::vector<station::DynamicPositioningDef> positioning;  // vessels on DP
+  std::optional<crane::MatingDef> mating;               // a lowered body landing on another
   std::optional<hydro::WindDef> wind;                    // environment.wind
   std::vector<hydro::CoefficientLoadDef> flow_loads;     // every body's wind_loads and current_loads
 };

@@ -50,10 +50,24 @@ bodies:
     name: v1
     position: [0, -45, 0]
     cog: [0, -2.1845, 14.0605]
+    hydro:
+      # the panel method's coupled database of both hulls (assets/hydro/README.md, r3_coupled:
+      # box 238 x 65 m at 10.689 m draft, 688 + 528 panels each, 40 frequencies): radiation with
+      # the body-to-body terms, excitation, linear hydrostatics. Its rigid modes are about W's
+      # origin, the middle of the gap. Roll damping 3 % of critical (the study's WADAM setting).
+      database: {file: ../assets/hydro/r3_coupled.1, body: 0, origin: [0, 45, 0]}
+      damping: {fraction_of_critical: [0, 0, 0, 0.03, 0, 0]}
   - include: parts/r3_vessel.yaml
     name: v2
     position: [0, 45, 0]
     cog: [0, 2.1845, 14.0605]
+    hydro:
+      # the panel method's coupled database of both hulls (assets/hydro/README.md, r3_coupled:
+      # box 238 x 65 m at 10.689 m draft, 688 + 528 panels each, 40 frequencies): radiation with
+      # the body-to-body terms, excitation, linear hydrostatics. Its rigid modes are about W's
+      # origin, the middle of the gap. Roll damping 3 % of critical (the study's WADAM setting).
+      database: {file: ../assets/hydro/r3_coupled.1, body: 1, origin: [0, -45, 0]}
+      damping: {fraction_of_critical: [0, 0, 0, 0.03, 0, 0]}
     colour: [0.8, 0.55, 0.2]
   - name: topside
     mass_t: 30000

@@ -22,16 +22,7 @@ inertia: [5.01e10, 5.27e11, 5.19e11]
 shapes: [{type: box, size: [238, 65, 21], position: [0, 0, -0.1895]}]
 friction: 0.3
 colour: [0.75, 0.3, 0.2]
-hydro:
-  buoyancy: mesh
-  froude_krylov: true
-  # 17 m panels: a sixth of the 100 m wave length at Tp 8 s (the hulls hardly answer the
-  # spectrum's shorter tail)
-  panel_size: 17
-  # roll 3 % of critical (the study's WADAM setting); assumed: 15 % in heave and pitch for the
-  # radiation damping the mesh hydrodynamics leaves out (a 65 m wide hull radiates strongly near
-  # its 8 s heave period); surge, sway and yaw are held by the DP
-  damping: {fraction_of_critical: [0, 0, 0.15, 0.03, 0.15, 0]}
+# hydro: per vessel in the scene (each is one body of the coupled database of both hulls)
 # seed 001 eq. 12-14: F = 0.5 rho C v^2 T Lpp, Mz = 0.5 rho C v^2 T Lpp^2 with T = 10.689 m and
 # Lpp = 233.7 m (Table 5); the study does not publish its coefficients. Assumed for a wide,
 # full hull in deep water (depth / draft 9.4): Cx = 0.07 cos(beta), Cy = 0.8 sin(beta), Cmz =

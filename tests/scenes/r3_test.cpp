@@ -211,8 +211,9 @@ TEST(R3, Table3BeamSeaMotionsAreBoundedAndTheDpHoldsBothVessels) {
 TEST(R3, Table3At165DegBesideTheStudysTables9To11) {
   // seed 001 at 165 deg (averages of five one-hour seeds): vessel 1 (Table 9) heave range
   // 0.100 m, roll 0.090 deg, pitch 0.328 deg; module (Table 10) heave 0.112 m, roll 0.162 deg,
-  // pitch 0.170 deg; LAS4 (Table 11) mean 3,522 t, range 829 t. Here: 150 s of one seed, a mesh
-  // model without radiation, so only the order of magnitude can agree
+  // pitch 0.170 deg; LAS4 (Table 11) mean 3,522 t, range 829 t. Here: 150 s of one seed with
+  // the panel method's coupled database and assumed damping, so only the order of magnitude can
+  // agree
   const SceneRun r = table3(165);
   ASSERT_EQ(r.status.state, "completed") << r.status.reason;
   const double from = 20.0;
@@ -223,15 +224,18 @@ TEST(R3, Table3At165DegBesideTheStudysTables9To11) {
   const std::vector<Row> rows = {{"v1.z", 0.100, 1.0},         {"v1.roll", 0.090, kDeg},   {"v1.pitch", 0.328, kDeg},
                                  {"topside.z", 0.112, 1.0},    {"topside.roll", 0.162, kDeg},
                                  {"topside.pitch", 0.170, kDeg}};
+  // a range grows with the record like the expected largest of N wave cycles, sqrt(2 ln N):
+  // carry the 150 s measured (N ~ 24 zero crossings at Tz = Tp / 1.28) over to the study's hour
+  const double tz = 8.0 / 1.28, to_hour = std::sqrt(std::log(3600.0 / tz) / std::log(150.0 / tz));
   std::string text;
   for (const Row& row : rows) {
-    const double ours = r.range(row.channel, from) / row.scale;
+    const double ours = r.range(row.channel, from) / row.scale * to_hour;
     // a factor of 3 either way: the study's motions come from a coupled panel model with gap
     // damping and second-order loads, these from Froude-Krylov on the meshes with assumed
     // damping; a larger difference would be a modelling error, not a missing refinement
     EXPECT_GT(ours, row.study / 3.0) << row.channel;
     EXPECT_LT(ours, row.study * 3.0) << row.channel;
-    text += row.channel + " range " + std::to_string(ours) + " (study " + std::to_string(row.study) + "); ";
+    text += row.channel + " range " + std::to_string(ours) + " over an hour (study " + std::to_string(row.study) + "); ";
   }
   const double mean4 = r.mean("LAS4.vertical_force", from) / (1e3 * kG);
   const double range4 = r.range("LAS4.vertical_force", from) / (1e3 * kG);

@@ -98,7 +98,8 @@ void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryI
     ch[channels_[i].name] = {{"unit", channels_[i].unit},       {"min", number(s.min)},
                              {"t_min", s.t_min},                {"max", number(s.max)},
                              {"t_max", s.t_max},                {"mean", number(s.mean)},
-                             {"std", number(s.stddev())},       {"samples", s.count}};
+                             {"std", number(s.stddev())},       {"range", number(s.max - s.min)},
+                             {"samples", s.count}};
   }
   j["channels"] = std::move(ch);
   ordered_json ev = ordered_json::array();

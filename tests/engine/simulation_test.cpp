@@ -4,6 +4,7 @@
 #include "engine/simulation.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -95,6 +96,22 @@ TEST(Simulation, HealthCheckStopsOnNanAndKeepsTheSeries) {
   const std::string summary = slurp(dir / "run" / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"stopped\""), std::string::npos);
   EXPECT_NE(summary.find("injected"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Simulation, SummaryGivesEachChannelsRange) {
+  const auto dir = tempDir("range");
+  const auto def = scene::loadScene(writeScene(dir, kDropScene));
+  auto sim = scene::buildSimulation(def);
+  sim->finalize();
+  RunOutput out(dir / "run", RunInfo{"drop", "", "", 7, 0.01, 3, 0.05}, sim->channels().all());
+  ASSERT_EQ(sim->run(&out).state, "completed");
+  const auto summary = nlohmann::json::parse(slurp(dir / "run" / "summary.json"));
+  const auto& z = summary.at("channels").at("ball.z");
+  EXPECT_EQ(z.at("range").get<double>(), z.at("max").get<double>() - z.at("min").get<double>());
+  // the ball falls from 3 m onto the deck, its centre coming to rest a radius (0.4 m) up; the
+  // contact margin (0.01 m) and the settling take a few millimetres either way
+  EXPECT_NEAR(z.at("range").get<double>(), 3.0 - 0.4, 0.02);
   std::filesystem::remove_all(dir);
 }
 

@@ -265,12 +265,12 @@ void panelMethodBenchmark() {
       bem::SolveSettings settings;
       settings.use_symmetry = c.symmetry;
       settings.threads = 1;
+      // the process's peak resident set over this case (reset to the resident set before it)
+      resetPeakMemory();
       const bem::Solver solver({body}, settings);
       solver.solve(0.9 * omega, headings);
-      resetPeakMemory();
-      const double rss0 = procStatusMiB("VmRSS");
       const bem::FrequencyResult r = solver.solve(omega, headings);
-      const double peak = procStatusMiB("VmHWM") - rss0;
+      const double peak = procStatusMiB("VmHWM");
       const bem::SystemInfo info = solver.systemInfo();
       // the complex matrices factorised: one of unknowns^2 per decoupled system
       const double lu_mib =
@@ -286,8 +286,8 @@ void panelMethodBenchmark() {
       std::fflush(stdout);
     }
   }
-  std::printf("  (one plane: the same barge moved 10 m along x, so only y = 0 mirrors it; peak MiB: the rise of the\n"
-              "  resident set during the timed solve, VmHWM after it less VmRSS before; LU MiB: the factorised\n"
+  std::printf("  (one plane: the same barge moved 10 m along x, so only y = 0 mirrors it; peak MiB: the peak of the\n"
+              "  process's resident set over the case, VmHWM reset before it; LU MiB: the factorised\n"
               "  matrices alone)\n");
 }
 }  // namespace

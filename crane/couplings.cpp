@@ -9,21 +9,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "engine/error.hpp"
+#include "engine/problems.hpp"
 
 namespace moonpool::crane {
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
-
-void need(std::vector<std::string>& p, bool ok, const std::string& what) {
-  if (!ok) p.push_back(what);
-}
 
 bool finite(double x) { return std::isfinite(x); }
 
@@ -398,19 +388,19 @@ void Couplings::checkStability(const World& world, double dt) const {
     const double omega = std::sqrt(l.k / m);
     // explicit springs need omega dt < 1, explicit dampers c dt / m < 1
     if (omega * dt >= 1.0 || l.c * dt >= m)
-      throw Error("couplings: " + l.stiffest + " on body '" + info.name + "' (m = " + num(m) +
-                  " kg, couplings with sum k = " + num(l.k) + " N/m, sum c = " + num(l.c) +
-                  " N s/m) is too stiff for dt = " + num(dt) + " s: omega dt = " + num(omega * dt) +
-                  ", c dt / m = " + num(l.c * dt / m) + "; it needs dt < " + num(std::min(1.0 / omega, m / l.c)) +
+      throw Error("couplings: " + l.stiffest + " on body '" + info.name + "' (m = " + shortNumber(m) +
+                  " kg, couplings with sum k = " + shortNumber(l.k) + " N/m, sum c = " + shortNumber(l.c) +
+                  " N s/m) is too stiff for dt = " + shortNumber(dt) + " s: omega dt = " + shortNumber(omega * dt) +
+                  ", c dt / m = " + shortNumber(l.c * dt / m) + "; it needs dt < " + shortNumber(std::min(1.0 / omega, m / l.c)) +
                   " s (or a heavier body, a softer coupling)");
   }
   // the rotational springs of the sea fastenings, against the body's smallest inertia
   for (const auto& e : fastenings_) {
     const auto [m, I] = lighterBody(world, e->a, e->b);
     if (I > 0.0 && (std::sqrt(e->k_rot / I) * dt >= 1.0 || e->c_rot * dt >= I))
-      throw Error("couplings: sea fastening '" + e->name + "': rotational_stiffness " + num(e->k_rot) +
-                  " N m/rad is too stiff for dt = " + num(dt) + " s; it needs dt < " +
-                  num(std::min(std::sqrt(I / e->k_rot), I / std::max(e->c_rot, 1e-300))) + " s");
+      throw Error("couplings: sea fastening '" + e->name + "': rotational_stiffness " + shortNumber(e->k_rot) +
+                  " N m/rad is too stiff for dt = " + shortNumber(dt) + " s; it needs dt < " +
+                  shortNumber(std::min(std::sqrt(I / e->k_rot), I / std::max(e->c_rot, 1e-300))) + " s");
   }
 }
 

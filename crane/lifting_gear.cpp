@@ -6,21 +6,11 @@
 #include <sstream>
 
 #include "engine/error.hpp"
+#include "engine/problems.hpp"
 
 namespace moonpool::crane {
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
-
-void need(std::vector<std::string>& p, bool ok, const std::string& what) {
-  if (!ok) p.push_back(what);
-}
 
 // tension of a tension-only spring-damper: zero while the line is not stretched, and never
 // pushing when the damper would (d_rate, L_rate: rates of the distance and of the length)
@@ -275,10 +265,10 @@ void LiftingGear::checkStability(const World& world, double dt) const {
     // explicit springs need omega dt < 1; explicit dampers c dt / m < 1
     const double dt_k = 1.0 / omega, dt_c = m / l.c;
     if (omega * dt >= 1.0 || l.c * dt >= m)
-      throw Error("lifting gear: " + l.stiffest + " on body '" + info.name + "' (m = " + num(m) +
-                  " kg, lines with sum k = " + num(l.k) + " N/m, sum c = " + num(l.c) + " N s/m) is too stiff for dt = " +
-                  num(dt) + " s: omega dt = " + num(omega * dt) + ", c dt / m = " + num(l.c * dt / m) +
-                  "; it needs dt < " + num(std::min(dt_k, dt_c)) + " s (or a heavier body, a softer line)");
+      throw Error("lifting gear: " + l.stiffest + " on body '" + info.name + "' (m = " + shortNumber(m) +
+                  " kg, lines with sum k = " + shortNumber(l.k) + " N/m, sum c = " + shortNumber(l.c) + " N s/m) is too stiff for dt = " +
+                  shortNumber(dt) + " s: omega dt = " + shortNumber(omega * dt) + ", c dt / m = " + shortNumber(l.c * dt / m) +
+                  "; it needs dt < " + shortNumber(std::min(dt_k, dt_c)) + " s (or a heavier body, a softer line)");
   }
 }
 

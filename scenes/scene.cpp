@@ -358,8 +358,14 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
         std::fprintf(stderr, "warning: %s was computed for rho = %g kg/m^3, the scene has %g\n", file.c_str(), db->rho, rho);
       const auto& info = db->bodies[l->body];
       const double mass = sim.world().info(ids[i]).mass.mass;
-      if (info.has_volume && std::abs(mass - rho * info.volume) > 0.02 * mass)
-        std::fprintf(stderr, "warning: body '%s' has mass %.6g kg but displaces %.6g kg (rho V of %s)\n",
+      // a vessel floats at its database's draft with its cargo or crane load on board; more
+      // than that is an error in the scene
+      const double missing = rho * info.volume - mass;
+      if (info.has_volume && missing > 0.02 * mass)
+        std::fprintf(stderr, "note: body '%s' (%.6g kg) floats at the draft of %s only with %.4g t more on board (its cargo, its crane's load)\n",
+                     def.bodies[i].name.c_str(), mass, file.filename().c_str(), missing / 1e3);
+      else if (info.has_volume && missing < -0.02 * mass)
+        std::fprintf(stderr, "warning: body '%s' has mass %.6g kg but displaces %.6g kg at the draft of %s: it sinks deeper than the database describes\n",
                      def.bodies[i].name.c_str(), mass, rho * info.volume, file.c_str());
     }
     try {

@@ -6,16 +6,13 @@
 #include <numbers>
 
 #include "engine/error.hpp"
+#include "engine/problems.hpp"
 
 namespace moonpool::station {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-void need(std::vector<std::string>& p, bool ok, const std::string& what) {
-  if (!ok) p.push_back(what);
-}
 
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 

@@ -6,21 +6,11 @@
 #include <sstream>
 
 #include "engine/error.hpp"
+#include "engine/problems.hpp"
 
 namespace moonpool::station {
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
-
-void need(std::vector<std::string>& p, bool ok, const std::string& what) {
-  if (!ok) p.push_back(what);
-}
 
 bool positive(double x) { return x > 0.0 && std::isfinite(x); }
 
@@ -48,7 +38,7 @@ double lengthForPretension(CatenaryLine cat, double h, double v, double H_target
   n = 0;
   while (H(hi) > H_target && n++ < 60) hi *= 2.0;
   if (H(lo) < H_target || H(hi) > H_target)
-    throw Error("mooring: " + who + ": no length gives pretension_horizontal = " + num(H_target) + " N");
+    throw Error("mooring: " + who + ": no length gives pretension_horizontal = " + shortNumber(H_target) + " N");
   for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
     (H(mid) > H_target ? lo : hi) = mid;
@@ -150,9 +140,9 @@ Mooring::Mooring(const MooringDef& def, const World& world, double dt) {
     const BodyInfo& info = world.info(BodyId{index});
     const double omega = std::sqrt(ks.first / info.mass.mass);
     if (omega * dt >= 1.0)
-      throw Error("mooring: " + ks.second + " on body '" + info.name + "' (m = " + num(info.mass.mass) +
-                  " kg, mooring stiffness " + num(ks.first) + " N/m) is too stiff for dt = " + num(dt) +
-                  " s; it needs dt < " + num(1.0 / omega) + " s");
+      throw Error("mooring: " + ks.second + " on body '" + info.name + "' (m = " + shortNumber(info.mass.mass) +
+                  " kg, mooring stiffness " + shortNumber(ks.first) + " N/m) is too stiff for dt = " + shortNumber(dt) +
+                  " s; it needs dt < " + shortNumber(1.0 / omega) + " s");
   }
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "engine/error.hpp"
+#include "engine/problems.hpp"
 
 namespace moonpool::station {
 
@@ -20,10 +21,6 @@ constexpr int kMaxIterations = 500;
 
 using MatX = Eigen::MatrixXd;
 using VecX = Eigen::VectorXd;
-
-void need(std::vector<std::string>& p, bool ok, const std::string& what) {
-  if (!ok) p.push_back(what);
-}
 
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 

@@ -36,9 +36,10 @@ std::filesystem::path defaultOutDir(const std::string& scene_name) {
   return dir;
 }
 
-RunInfo runInfo(const scene::SceneDef& def) {
-  return RunInfo{def.name, def.file.string(), def.sha256, def.seed,
-                 def.simulation.dt, def.simulation.duration, def.simulation.output_interval};
+// dt: the internal step the simulation runs at [s]
+RunInfo runInfo(const scene::SceneDef& def, double dt) {
+  return RunInfo{def.name, def.file.string(), def.sha256, def.seed, dt, def.simulation.duration,
+                 def.simulation.output_interval};
 }
 
 // Frames for the video and the replay record: poses, overlay text, contacts, stills.
@@ -102,13 +103,13 @@ int runScene(const RunRequest& req) {
   auto sim = scene::buildSimulation(def);
   sim->finalize();
   const auto dir = req.out.value_or(defaultOutDir(def.name));
-  RunOutput out(dir, runInfo(def), sim->channels().all());
+  RunOutput out(dir, runInfo(def, sim->settings().dt), sim->channels().all());
 
   std::unique_ptr<render::RunVideo> video;
   std::unique_ptr<FrameMaker> frames;
   if (def.video.enabled) {
     frames = std::make_unique<FrameMaker>(*sim, out, def.video);
-    video = std::make_unique<render::RunVideo>(def.video, scene::runLook(def), def.simulation.dt, dir, true);
+    video = std::make_unique<render::RunVideo>(def.video, scene::runLook(def), sim->settings().dt, dir, true);
     // what `moonpool render` needs to draw the recorded frames again
     nlohmann::ordered_json replay = {{"scene_file", std::filesystem::absolute(file).string()},
                                      {"overrides", req.overrides},
@@ -124,7 +125,7 @@ int runScene(const RunRequest& req) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   std::fprintf(stderr, "running %s (%s): %.0f s at dt = %g s, seed %llu\n", def.name.c_str(), file.c_str(),
-               def.simulation.duration, def.simulation.dt, def.seed);
+               def.simulation.duration, sim->settings().dt, def.seed);
   Progress progress(def.simulation.duration);
   const RunStatus status = sim->run(&out, [&](double t, double wall) { progress.update(t, wall); }, &g_stop);
   progress.finish();
@@ -202,7 +203,7 @@ int checkScene(const std::string& arg, const std::vector<std::string>& overrides
   auto sim = scene::buildSimulation(def);
   sim->finalize();
   std::printf("%s: valid. %zu bodies, %.0f s at dt = %g s, %zu output channels every %g s\n", file.c_str(),
-              def.bodies.size(), def.simulation.duration, def.simulation.dt, sim->channels().all().size(),
+              def.bodies.size(), def.simulation.duration, sim->settings().dt, sim->channels().all().size(),
               def.simulation.output_interval);
   return 0;
 }

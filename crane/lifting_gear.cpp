@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -221,12 +222,12 @@ LiftingGear::LiftingGear(const LiftingGearDef& def, const World& world, double d
         break;
       }
   }
-  checkStability(world, dt);
+  stable_step_ = checkStability(world, dt);
 }
 
 LiftingGear::~LiftingGear() = default;
 
-void LiftingGear::checkStability(const World& world, double dt) const {
+double LiftingGear::checkStability(const World& world, double dt) const {
   struct Load {
     double k = 0.0, c = 0.0, k_max = 0.0;
     std::string stiffest;
@@ -258,18 +259,21 @@ void LiftingGear::checkStability(const World& world, double dt) const {
       add(g->a, g->k, g->c, "tugger '" + g->name + "'");
       add(g->b, g->k, g->c, "tugger '" + g->name + "'");
     }
+  double stable = std::numeric_limits<double>::infinity();
   for (const auto& [index, l] : loads) {
     const BodyInfo& info = world.info(BodyId{index});
     const double m = info.mass.mass;
     const double omega = std::sqrt(l.k / m);
     // explicit springs need omega dt < 1; explicit dampers c dt / m < 1
     const double dt_k = 1.0 / omega, dt_c = m / l.c;
+    stable = std::min({stable, dt_k, dt_c});
     if (omega * dt >= 1.0 || l.c * dt >= m)
       throw Error("lifting gear: " + l.stiffest + " on body '" + info.name + "' (m = " + shortNumber(m) +
                   " kg, lines with sum k = " + shortNumber(l.k) + " N/m, sum c = " + shortNumber(l.c) + " N s/m) is too stiff for dt = " +
                   shortNumber(dt) + " s: omega dt = " + shortNumber(omega * dt) + ", c dt / m = " + shortNumber(l.c * dt / m) +
                   "; it needs dt < " + shortNumber(std::min(dt_k, dt_c)) + " s (or a heavier body, a softer line)");
   }
+  return stable;
 }
 
 std::vector<std::string> LiftingGear::sources() const {

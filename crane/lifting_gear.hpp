@@ -82,7 +82,7 @@ struct LiftingGearDef {
 class LiftingGear : public ForceModel {
  public:
   // Throws Error when the definition has problems, a body is unknown, or dt [s] is too large
-  // for the stiffest line on a body.
+  // for the stiffest line on a body (dt = 0: no step check, for asking stableStep()).
   LiftingGear(const LiftingGearDef& def, const World& world, double dt);
   ~LiftingGear() override;
 
@@ -97,6 +97,10 @@ class LiftingGear : public ForceModel {
   Crane& crane(const std::string& name);
   Winch& winch(const std::string& wire);
 
+  // the largest step [s] at which every line is stable (omega dt < 1 and c dt / m < 1 on every
+  // body at the stiffest setting)
+  double stableStep() const { return stable_step_; }
+
   // last computed values
   double tension(const std::string& line) const;  // wire, sling or tugger [N]
   Vec3 tipPosition(const std::string& crane) const;  // p_WT [m]
@@ -105,7 +109,8 @@ class LiftingGear : public ForceModel {
   struct CraneState;
   struct WireState;
   struct LineState;
-  void checkStability(const World& world, double dt) const;
+  // the largest stable step [s]; throws when dt [s] is not below it (dt = 0: no check)
+  double checkStability(const World& world, double dt) const;
   const LineState* findLine(const std::string& name) const;
 
   std::vector<std::unique_ptr<CraneState>> cranes_;
@@ -119,6 +124,7 @@ class LiftingGear : public ForceModel {
     double angle = 0.0;
   };
   std::vector<Pendulum> pendulums_;
+  double stable_step_ = 0.0;
 };
 
 }  // namespace moonpool::crane

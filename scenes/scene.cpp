@@ -1,5 +1,7 @@
 #include "scenes/scene.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -369,7 +371,7 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
                      def.bodies[i].name.c_str(), mass, rho * info.volume, file.c_str());
     }
     try {
-      sim.addModel(std::make_unique<hydro::DatabaseBodyModel>(sim.world(), std::move(d), def.simulation.dt));
+      sim.addModel(std::make_unique<hydro::DatabaseBodyModel>(sim.world(), std::move(d), sim.settings().dt));
     } catch (const Error& e) {
       throw Error(file.string() + ": " + e.what());
     }
@@ -378,8 +380,34 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
 
 }  // namespace
 
+// The internal step: the scene's dt, or a whole fraction of it when the lifting lines need a
+// smaller one to be stable (explicit springs: omega dt < 1 on every body), so that a stiff
+// steel wire on a light hook runs without the user choosing the step.
+SimulationSettings stepSettings(const SceneDef& def) {
+  SimulationSettings settings = def.simulation;
+  if (!def.lifting) return settings;
+  World probe(def.world);
+  for (const BodyDef& b : def.bodies) probe.addBody(b);
+  double stable = 0.0;
+  try {
+    stable = crane::LiftingGear(*def.lifting, probe, 0.0).stableStep();
+  } catch (const Error& e) {
+    throw Error(def.file.string() + ": lifting: " + e.what());
+  }
+  // omega dt <= 0.7, the margin the built-in scenes keep
+  const double wanted = 0.7 * stable;
+  if (settings.dt <= wanted) return settings;
+  const int n = static_cast<int>(std::ceil(settings.dt / wanted));
+  settings.dt /= n;
+  std::fprintf(stderr, "note: the lifting lines need a step below %.4g s: stepping at dt / %d = %.4g s\n", stable, n,
+               settings.dt);
+  return settings;
+}
+
 std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
-  auto sim = std::make_unique<Simulation>(def.simulation, def.world);
+  const SimulationSettings settings = stepSettings(def);
+  const double dt = settings.dt;
+  auto sim = std::make_unique<Simulation>(settings, def.world);
   std::vector<BodyId> ids;
   for (const BodyDef& b : def.bodies) ids.push_back(sim->world().addBody(b));
   if (def.ocean) {
@@ -414,7 +442,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
       };
     }
     try {
-      auto model = std::make_unique<station::DynamicPositioning>(defs, sim->world(), def.simulation.dt);
+      auto model = std::make_unique<station::DynamicPositioning>(defs, sim->world(), dt);
       positioning = model.get();
       sim->addModel(std::move(model));
     } catch (const Error& e) {
@@ -423,7 +451,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
   }
   if (def.mooring) {
     try {
-      sim->addModel(std::make_unique<station::Mooring>(*def.mooring, sim->world(), def.simulation.dt));
+      sim->addModel(std::make_unique<station::Mooring>(*def.mooring, sim->world(), dt));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": mooring: " + e.what());
     }
@@ -431,7 +459,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
   crane::LiftingGear* gear = nullptr;
   if (def.lifting) {
     try {
-      auto model = std::make_unique<crane::LiftingGear>(*def.lifting, sim->world(), def.simulation.dt);
+      auto model = std::make_unique<crane::LiftingGear>(*def.lifting, sim->world(), dt);
       gear = model.get();
       sim->addModel(std::move(model));
     } catch (const Error& e) {
@@ -442,7 +470,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
   crane::Couplings* couplings = nullptr;
   if (def.couplings) {
     try {
-      auto model = std::make_unique<crane::Couplings>(*def.couplings, sim->world(), def.simulation.dt);
+      auto model = std::make_unique<crane::Couplings>(*def.couplings, sim->world(), dt);
       couplings = model.get();
       sim->addModel(std::move(model));
     } catch (const Error& e) {

@@ -351,6 +351,30 @@ bodies:
   EXPECT_LE(paid->read() - paid_at_stop, 0.25 + 1e-9);
 }
 
+TEST_F(SceneFiles, StiffLinesAreSubstepped) {
+  // a 1 t weight on a 10 m steel wire (EA 1e9 N: k = 1e8 N/m, omega = 316 rad/s) asks for
+  // dt < 1 / omega = 3.16 ms; the scene's 10 ms becomes 5 steps of 2 ms (omega dt = 0.63)
+  const auto f = write("stiff.yaml", R"(simulation: {dt: 0.01, duration: 4}
+output: {interval: 0.05}
+lifting:
+  cranes: [{name: crane, tower_height: 20, boom_length: 5, luff: 0}]
+  wires:
+    - {name: wire, crane: crane, end_body: weight, EA: 1.0e9, damping_fraction: 0.002,
+       winch: {length: 10, min_length: 10}}
+bodies:
+  - {name: weight, mass_t: 1, radii_of_gyration: [1, 1, 1], position: [5, 0, 10], locked: [rx, ry, rz]}
+)");
+  const SceneDef d = loadScene(f);
+  auto sim = buildSimulation(d);
+  EXPECT_DOUBLE_EQ(sim->settings().dt, 0.002);
+  sim->finalize();
+  while (sim->time() < 4.0 - 1e-9) sim->step();
+  // settled (the damping's time constant 2 m / c = 0.01 s) at the static stretch W / k below
+  // the tip; round-off of the leapfrog step
+  const double stretch = 1000.0 * 9.81 / 1e8;
+  EXPECT_NEAR(sim->world().X_WB(sim->world().find("weight")).translation().z(), 10.0 - stretch, 1e-9);
+}
+
 TEST_F(SceneFiles, OperationNeedsLiftingGear) {
   const auto f = write("s.yaml", "operation: [{at: 1, winch: w, speed: 1}]\n");
   EXPECT_NE(errorOf(f).find("operation: the operation script moves lifting gear"), std::string::npos) << errorOf(f);

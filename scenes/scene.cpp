@@ -394,10 +394,9 @@ SimulationSettings stepSettings(const SceneDef& def) {
   } catch (const Error& e) {
     throw Error(def.file.string() + ": lifting: " + e.what());
   }
-  // omega dt <= 0.7, the margin the built-in scenes keep
-  const double wanted = 0.7 * stable;
-  if (settings.dt <= wanted) return settings;
-  const int n = static_cast<int>(std::ceil(settings.dt / wanted));
+  if (settings.dt < stable) return settings;
+  // substeps to omega dt <= 0.7, the margin the built-in scenes keep
+  const int n = static_cast<int>(std::ceil(settings.dt / (0.7 * stable)));
   settings.dt /= n;
   std::fprintf(stderr, "note: the lifting lines need a step below %.4g s: stepping at dt / %d = %.4g s\n", stable, n,
                settings.dt);

@@ -81,12 +81,6 @@ class SolveProgress {
   bool shown_ = false;
 };
 
-double meanPanelSize(const bem::PanelMesh& mesh) {
-  double area = 0.0;
-  for (const bem::Panel& p : mesh.panels) area += p.area;
-  return std::sqrt(area / static_cast<double>(mesh.panels.size()));
-}
-
 void writeStl(const fs::path& path, const TriMesh& mesh, const std::string& name) {
   std::FILE* f = std::fopen(path.string().c_str(), "w");
   if (!f) throw Error(path.string() + ": cannot write");
@@ -203,7 +197,7 @@ int hydroSolve(const HydroSolveRequest& req) {
       throw Error(msg);
     }
     const int hull = body.mesh.hullCount();
-    if (req.lid) bem::addLid(body.mesh, req.lid_size > 0.0 ? req.lid_size : meanPanelSize(body.mesh));
+    if (req.lid) bem::addLid(body.mesh, req.lid_size > 0.0 ? req.lid_size : bem::meanPanelSize(body.mesh));
     std::fprintf(stderr, "%s: %d hull panels, %d lid panels, volume %.6g m^3, largest panel radius %.3g m\n",
                  body.mesh.name.c_str(), hull, body.mesh.lidCount(), report.volume, report.max_panel_radius);
     body.p_ref = p_ref;

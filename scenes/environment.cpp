@@ -209,10 +209,7 @@ std::filesystem::path solveDatabase(Reader& s, const BodyDef& body, const Pose& 
     s.fail(hull_key, msg);
   }
   if (lid) {
-    // mean panel size: the side of a square of the hull's mean panel area
-    double area = 0.0;
-    for (const bem::Panel& p : b.mesh.panels) area += p.area;
-    const double size = lid_size > 0.0 ? lid_size : std::sqrt(area / static_cast<double>(b.mesh.panels.size()));
+    const double size = lid_size > 0.0 ? lid_size : bem::meanPanelSize(b.mesh);
     try {
       bem::addLid(b.mesh, size);
     } catch (const Error& e) {

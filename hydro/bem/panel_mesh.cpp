@@ -401,4 +401,10 @@ PanelHydrostatics panelHydrostatics(const PanelMesh& mesh) {
   return h;
 }
 
+double meanPanelSize(const PanelMesh& mesh) {
+  double area = 0.0;
+  for (const Panel& p : mesh.panels) area += p.area;
+  return std::sqrt(area / static_cast<double>(mesh.panels.size()));
+}
+
 }  // namespace moonpool::hydro::bem

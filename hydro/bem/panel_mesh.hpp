@@ -52,6 +52,9 @@ PanelMesh panelsFromQuads(const std::vector<std::array<Vec3, 4>>& quads, const s
 // lid's image exactly, so the small gap costs no accuracy)
 inline constexpr double kLidDepthFraction = 1e-3;
 
+// the side of a square of the mean panel area [m]: the default lid panel size
+double meanPanelSize(const PanelMesh& mesh);
+
 // append lid panels covering the interior waterplane (z = 0) of the hull, of size about
 // panel_size [m], at z = -kLidDepthFraction panel_size; the lid follows the waterline polygon(s)
 // of the hull: a grid of cells clipped by each waterline loop. Throws Error when the waterline

@@ -70,8 +70,10 @@ LoweringRun runScene(const std::vector<std::string>& extra) {
     if (!read) throw Error("no channel " + n);
     reads.push_back(read);
   }
-  const long steps = std::lround(run.def.simulation.duration / run.def.simulation.dt);
-  const long every = std::lround(0.5 / run.def.simulation.dt);
+  // the step the simulation runs at (a whole fraction of the scene's when the lines need it)
+  const double dt = sim->settings().dt;
+  const long steps = std::lround(run.def.simulation.duration / dt);
+  const long every = std::lround(0.5 / dt);
   std::vector<Event> events;
   const auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i <= steps; ++i) {

@@ -11,6 +11,7 @@
 #include "cli/hydro_command.hpp"
 #include "cli/hydro_solve.hpp"
 #include "cli/run.hpp"
+#include "cli/weather.hpp"
 #include "engine/error.hpp"
 #include "scenes/catalog.hpp"
 
@@ -78,6 +79,19 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "run the benchmark scenes and kernels and print figures");
   bench_cmd->add_option("--database", bench_db,
                         "a WAMIT set for the radiation benchmark (default: ../shared's sphere when present)");
+  cli::WeatherRequest weather;
+  std::string weather_alpha, weather_out;
+  double weather_heading = 0.0;
+  auto* weather_cmd = app.add_subcommand("weather", "workable starts and waiting times of an operation in a metocean record");
+  weather_cmd->add_option("record", weather.record, "NDBC standard meteorological file (historical or realtime) or CSV")
+      ->required();
+  weather_cmd->add_option("--operability", weather.operability, "the operability table (operability.csv)")->required();
+  weather_cmd->add_option("--duration", weather.duration_h, "planned operation duration [h]")->required();
+  weather_cmd->add_option("--contingency", weather.contingency_h, "contingency time [h] (default 0)");
+  weather_cmd->add_option("--alpha", weather_alpha, "alpha factor table (CSV; without it alpha = 1)");
+  auto* weather_heading_opt =
+      weather_cmd->add_option("--heading-deg", weather_heading, "vessel heading, clockwise from north [deg]");
+  weather_cmd->add_option("--out", weather_out, "results folder (default runs/weather-<record>-<timestamp>/)");
   app.add_subcommand("test", "build and run the test suite (handled by the ./moonpool script)");
 
   CLI11_PARSE(app, argc, argv);
@@ -109,6 +123,12 @@ int main(int argc, char** argv) {
     }
     if (*solve_cmds.solve) return cli::hydroSolve(solve_req);
     if (*solve_cmds.generate) return cli::hydroGenerate(generate_req);
+    if (*weather_cmd) {
+      if (!weather_alpha.empty()) weather.alpha = weather_alpha;
+      if (*weather_heading_opt) weather.heading_deg = weather_heading;
+      if (!weather_out.empty()) weather.out = weather_out;
+      return cli::weatherCommand(weather);
+    }
     if (*bench_cmd) {
       // the public sphere database beside a development checkout, when nothing else is given
       const std::filesystem::path fallback =

@@ -93,7 +93,9 @@ WeatherAnalysis analyzeWeather(const MetoceanRecord& input, const OperabilityTab
     alpha_hi = std::max(alpha_hi, alpha);
     a.alpha[i] = alpha;
     a.hs_limit[i] = alpha * *lim;
-    within[i] = a.hs_limit[i] > 0.0 && s[i].hs <= a.hs_limit[i];
+    // records give Hs to 0.01 m: one equal to the limit in decimals is within it, whatever the
+    // last bit of the interpolated limit (1e-9 m)
+    within[i] = a.hs_limit[i] > 0.0 && s[i].hs <= a.hs_limit[i] + 1e-9;
   }
 
   // workable starts: the next records_per_tpop records all within (a sliding count)

@@ -141,6 +141,8 @@ TEST(OperabilitySearch, NonMonotonicCellIsReported) {
   ASSERT_TRUE(cells[0].hs_max_m);
   EXPECT_DOUBLE_EQ(*cells[0].hs_max_m, 1.45);
   EXPECT_NE(cells[0].note.find("non-monotonic: 4 m passed after 1.5 m failed"), std::string::npos) << cells[0].note;
+  // the ladder's 5 levels and the bisection's 1.8, 1.6, 1.5, 1.45 m, each with 3 seeds
+  EXPECT_EQ(cells[0].cases, 27);
 }
 
 TEST(OperabilitySearch, GoverningCriterionAndMinimumCriteria) {

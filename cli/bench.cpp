@@ -43,7 +43,7 @@ void benchRow(const std::filesystem::path& file, const std::vector<std::string>&
   auto sim = scene::buildSimulation(def);
   sim->finalize();
   RunOutput out(tmp / def.name, RunInfo{def.name, file.string(), def.sha256, def.seed, def.simulation.dt,
-                                        def.simulation.duration, def.simulation.output_interval},
+                                        def.simulation.duration, def.simulation.output_interval, def.statistics_from},
                 sim->channels().all());
   const RunStatus s = sim->run(&out);
   if (s.state != "completed") throw Error(def.name + ": benchmark run " + s.state + ": " + s.reason);

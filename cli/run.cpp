@@ -39,7 +39,7 @@ std::filesystem::path defaultOutDir(const std::string& scene_name) {
 // dt: the internal step the simulation runs at [s]
 RunInfo runInfo(const scene::SceneDef& def, double dt) {
   return RunInfo{def.name, def.file.string(), def.sha256, def.seed, dt, def.simulation.duration,
-                 def.simulation.output_interval};
+                 def.simulation.output_interval, def.statistics_from};
 }
 
 // Frames for the video and the replay record: poses, overlay text, contacts, stills.

@@ -7,6 +7,7 @@ add_library(moonpool_engine
   results.cpp
   sha256.cpp
   simulation.cpp
+  statics.cpp
   tri_mesh.cpp
   world.cpp)
 target_include_directories(moonpool_engine PUBLIC ${PROJECT_SOURCE_DIR})

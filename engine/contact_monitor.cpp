@@ -40,6 +40,7 @@ std::vector<std::string> ContactMonitorDef::validate(const World& world) const {
   pairProblems(force_pairs, "force_pairs", world, out);
   pairProblems(clearance_pairs, "clearance_pairs", world, out);
   pairProblems(lift_pairs, "lift_pairs", world, out);
+  pairProblems(resting, "resting", world, out);
   for (std::size_t i = 0; i < lift_pairs.size(); ++i) {
     const BodyId p = world.find(lift_pairs[i].a);
     if (p.index >= 0 && world.info(p).kind != BodyKind::Dynamic)
@@ -76,6 +77,14 @@ ContactMonitor::ContactMonitor(const World& world, ContactMonitorDef def)
     lifts_.push_back(l);
   }
   std::sort(declared_.begin(), declared_.end());
+  for (const BodyPairDef& d : def_.resting) {
+    const BodyId a = world_.find(d.a), b = world_.find(d.b);
+    if (!def_.all_pairs && !std::binary_search(declared_.begin(), declared_.end(), keyOf(a, b))) continue;
+    Pair& p = pair(a, b);
+    p.touching = true;
+    p.t_start = p.first_start = t_prev_;
+    p.episodes = 1;
+  }
   const int n = world_.bodyCount();
   for (int i = 0; i < n; ++i) {
     prev_p_.push_back(world_.p_WCg(BodyId{i}));

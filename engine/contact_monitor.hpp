@@ -47,6 +47,9 @@ struct ContactMonitorDef {
   // hoisting starts here [s]: the first end of a lift pair's contact from then on is the
   // lift-off (earlier ends are the payload settling)
   double hoist_start = 0.0;
+  // pairs resting on each other at the start (the statics' resting contacts, a = payload): in
+  // contact from the start, so their touching opens an episode without a contact_start event
+  std::vector<BodyPairDef> resting;
   // problems, each naming the field; body names must exist in the world
   std::vector<std::string> validate(const World& world) const;
 };

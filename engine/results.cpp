@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -60,9 +61,11 @@ void RunOutput::writeRow(double t) {
   // t = steps * dt carries round-off in its last digits (0.9500000000000001): 12 digits suffice
   char buf[32];
   line_.assign(buf, std::to_chars(buf, buf + sizeof buf, t, std::chars_format::general, 12).ptr);
+  // t = steps * dt carries round-off: a row at statistics_from is in
+  const bool in_stats = t >= info_.statistics_from - 1e-9 * std::max(1.0, t);
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     const double v = channels_[i].read();
-    stats_[i].add(t, v);
+    if (in_stats) stats_[i].add(t, v);
     line_ += ',';
     line_ += formatNumber(v);
   }
@@ -88,6 +91,7 @@ void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryI
   j["dt"] = info_.dt;
   j["duration"] = info_.duration;
   j["output_interval"] = info_.output_interval;
+  if (info_.statistics_from > 0.0) j["statistics_from"] = info_.statistics_from;
   j["status"] = status.state;
   if (!status.reason.empty()) j["reason"] = status.reason;
   j["simulated_time"] = status.simulated_time;

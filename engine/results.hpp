@@ -34,6 +34,7 @@ struct RunInfo {
   double dt = 0.0;
   double duration = 0.0;
   double output_interval = 0.0;
+  double statistics_from = 0.0;  // [s] rows before this time stay out of the channel statistics
 };
 
 struct RunStatus {

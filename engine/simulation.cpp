@@ -204,6 +204,13 @@ void Simulation::advance() {
   for (const auto& i : inspectors_) i->observe(time(), events_);
 }
 
+std::span<const Wrench> Simulation::evaluateWrenches() {
+  if (!finalized_) finalize();
+  computeForces();
+  events_.clear();
+  return total_;
+}
+
 void Simulation::step() {
   if (!finalized_) finalize();
   computeForces();

@@ -88,6 +88,10 @@ class Simulation {
   // figures of every model and inspector for the summary; run_events: the run's events so far
   std::vector<SummaryItem> summaryItems(std::span<const Event> run_events) const;
 
+  // Steps 1-4 at the current state and time without stepping: the summed wrench on each body
+  // about its centre of gravity (the statics residual). Events the models record are dropped.
+  std::span<const Wrench> evaluateWrenches();
+
   // Steps 1-9 once, without outputs; throws Error on a health failure.
   void step();
   double time() const { return static_cast<double>(steps_) * settings_.dt; }

@@ -174,6 +174,14 @@ Pose World::X_WB(BodyId id) const {
   return toEigen(b.rigid->getWorldTransform()) * b.X_BP.inverse();
 }
 
+void World::setPose(BodyId id, const Pose& X_WB) {
+  Body& b = bodies_[id.index];
+  const btTransform X = toBt(X_WB * b.X_BP);
+  b.rigid->setWorldTransform(X);
+  b.rigid->setInterpolationWorldTransform(X);
+  b.rigid->updateInertiaTensor();
+}
+
 Vec3 World::p_WCg(BodyId id) const { return toEigen(bodies_[id.index].rigid->getWorldTransform().getOrigin()); }
 
 Vec3 World::velocity(BodyId id) const { return toEigen(bodies_[id.index].rigid->getLinearVelocity()); }

@@ -76,6 +76,8 @@ class World {
   BodyId find(const std::string& name) const;
 
   Pose X_WB(BodyId id) const;      // pose of the body frame B
+  // Place a dynamic body at X_WB before the first step (the statics solver); velocities are kept.
+  void setPose(BodyId id, const Pose& X_WB);
   Vec3 p_WCg(BodyId id) const;     // centre of gravity [m]
   Vec3 velocity(BodyId id) const;  // centre-of-gravity velocity at t - dt/2 [m/s]
   Vec3 angularVelocity(BodyId id) const;  // w_WB at t - dt/2 [rad/s]

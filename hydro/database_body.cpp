@@ -323,7 +323,8 @@ void DatabaseBodyModel::compute(const StepContext& ctx, std::span<ForceAccumulat
     u << R0t * world.velocityAt(b.map.body, p_R), R0t * world.angularVelocity(b.map.body);
     // the first step reads the initial velocity at t, later ones the mid-step v(t - dt/2)
     const double tau = first ? ctx.t : ctx.t - 0.5 * ctx.dt;
-    if (b.samples == 0) {
+    // no time between two evaluations (the statics evaluates at rest, at t = 0): no acceleration
+    if (b.samples == 0 || tau == b.tau_last) {
       v[i] = u;
       a[i].setZero();
     } else {

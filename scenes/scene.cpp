@@ -185,6 +185,10 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
   sim.require("solver_iterations", def.world.solver_iterations >= 1, ">= 1");
   def.world.contact_margin = sim.number("contact_margin", def.world.contact_margin);
   sim.require("contact_margin", def.world.contact_margin > 0.0, "> 0 [m]");
+  const std::string statics = sim.has("statics") ? sim.choice("statics", {"on", "off"}, "on") : "";
+  def.statistics_from = sim.number("statistics_from", 0.0);
+  sim.require("statistics_from", def.statistics_from >= 0.0 && def.statistics_from < s.duration,
+              ">= 0 and before the end of the run [s]");
   Reader health = sim.map("health");
   s.health.max_speed = health.number("max_speed", s.health.max_speed);
   s.health.max_angular_speed = health.number("max_angular_speed", s.health.max_angular_speed);
@@ -271,6 +275,7 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     def.mating = readMating(m);
   }
   def.criteria = readCriteria(r, "criteria");
+  for (CriterionDef& c : def.criteria) c.from_time = std::max(c.from_time, def.statistics_from);
   if (r.has("couplings")) {
     Reader c = r.map("couplings");
     def.couplings = readCouplings(c);
@@ -299,6 +304,8 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     Reader v = r.map("video");
     def.video = readVideo(v, def.bodies);
   }
+  const bool floats = std::any_of(def.hydro.begin(), def.hydro.end(), [](const auto& h) { return h.has_value(); });
+  def.statics = statics.empty() ? floats || def.lifting || def.mooring : statics == "on";
   r.finish();
   return def;
 }
@@ -325,7 +332,8 @@ render::RunLook runLook(const SceneDef& def) {
 namespace {
 
 // One Cummins model per database file: the bodies that name it share its coupled radiation.
-void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<BodyId>& ids, const hydro::Ocean& ocean) {
+void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<BodyId>& ids, const hydro::Ocean& ocean,
+                       bool quiet) {
   std::vector<std::filesystem::path> files;
   for (const auto& l : def.databases)
     if (l && std::find(files.begin(), files.end(), l->file) == files.end()) files.push_back(l->file);
@@ -340,8 +348,9 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
       if (l->body >= db->bodyCount())
         throw Error(file.string() + ": body '" + def.bodies[i].name + "' asks for database body " +
                     std::to_string(l->body) + " but the database has " + std::to_string(db->bodyCount()));
-      // the equilibrium keeps the starting orientation: a decay test starts displaced
-      std::optional<Pose> X_WR0;
+      // the equilibrium keeps the starting orientation: a decay test starts displaced; else it
+      // is the given pose (where the statics found the body may differ)
+      std::optional<Pose> X_WR0 = def.bodies[i].X_WB * l->X_BR;
       if (l->equilibrium) X_WR0 = makePose(*l->equilibrium, (def.bodies[i].X_WB * l->X_BR).linear());
       const hydro::HydroBodyDef& h = *def.hydro[i];
       d.bodies.push_back(hydro::DatabaseBodyMap{l->body, ids[i], l->X_BR, X_WR0,
@@ -356,6 +365,7 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
                                           : hydro::MeshPressure::hydrostatic;
       // the checks a user expects: same water, and a mass that floats on the displacement
       const double rho = ocean.water().density;
+      if (quiet) continue;
       if (std::abs(db->rho - rho) > 1e-6 * rho)
         std::fprintf(stderr, "warning: %s was computed for rho = %g kg/m^3, the scene has %g\n", file.c_str(), db->rho, rho);
       const auto& info = db->bodies[l->body];
@@ -403,15 +413,25 @@ SimulationSettings stepSettings(const SceneDef& def) {
   return settings;
 }
 
-std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
-  const SimulationSettings settings = stepSettings(def);
-  const double dt = settings.dt;
-  auto sim = std::make_unique<Simulation>(settings, def.world);
+namespace {
+
+// what the operation script acts on
+struct ScriptTargetsOf {
+  crane::LiftingGear* gear = nullptr;
+  crane::Couplings* couplings = nullptr;
+  station::DynamicPositioning* positioning = nullptr;
+};
+
+// The scene's bodies and force models, in the step's order (hydrodynamics, wind and current,
+// DP, mooring, lifting gear, couplings). quiet: no notes on the databases (the statics' copy).
+ScriptTargetsOf addBodiesAndForces(Simulation& simulation, const SceneDef& def, bool quiet) {
+  Simulation* sim = &simulation;
+  const double dt = sim->settings().dt;
   std::vector<BodyId> ids;
   for (const BodyDef& b : def.bodies) ids.push_back(sim->world().addBody(b));
   if (def.ocean) {
     auto ocean = std::make_shared<hydro::Ocean>(*def.ocean, def.seed);
-    addDatabaseModels(*sim, def, ids, *ocean);
+    addDatabaseModels(*sim, def, ids, *ocean, quiet);
     auto forces = std::make_unique<hydro::HydroForces>(ocean, def.simulation.gravity);
     for (std::size_t i = 0; i < def.bodies.size(); ++i)
       if (def.hydro[i]) forces->addBody(sim->world(), ids[i], *def.hydro[i]);
@@ -428,10 +448,10 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
       throw Error(def.file.string() + ": wind_loads/current_loads: " + e.what());
     }
   }
-  station::DynamicPositioning* positioning = nullptr;
+  ScriptTargetsOf targets;
   if (!def.positioning.empty()) {
     std::vector<station::DynamicPositioningDef> defs = def.positioning;
-    const Simulation* run = sim.get();
+    const Simulation* run = sim;
     for (station::DynamicPositioningDef& d : defs) {
       if (d.wind_source.empty()) continue;
       const BodyId vessel = sim->world().find(d.vessel);
@@ -442,7 +462,7 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
     }
     try {
       auto model = std::make_unique<station::DynamicPositioning>(defs, sim->world(), dt);
-      positioning = model.get();
+      targets.positioning = model.get();
       sim->addModel(std::move(model));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": dynamic_positioning: " + e.what());
@@ -455,36 +475,81 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
       throw Error(def.file.string() + ": mooring: " + e.what());
     }
   }
-  crane::LiftingGear* gear = nullptr;
   if (def.lifting) {
     try {
       auto model = std::make_unique<crane::LiftingGear>(*def.lifting, sim->world(), dt);
-      gear = model.get();
+      targets.gear = model.get();
       sim->addModel(std::move(model));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": lifting: " + e.what());
     }
   }
   // after every body exists: a sea fastening holds the relative pose it starts in
-  crane::Couplings* couplings = nullptr;
   if (def.couplings) {
     try {
       auto model = std::make_unique<crane::Couplings>(*def.couplings, sim->world(), dt);
-      couplings = model.get();
+      targets.couplings = model.get();
       sim->addModel(std::move(model));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": couplings: " + e.what());
     }
   }
+  return targets;
+}
+
+StaticsResult solveStatics(const SceneDef& def, const SimulationSettings& settings) {
+  // the same models at rest in still water and the mean wind; models capture their references
+  // (sea fastenings, linear hydrostatics, DP setpoints) from the given poses, as the run's do
+  SceneDef quiet = def;
+  if (quiet.ocean) quiet.ocean->sea.systems.clear();
+  if (quiet.wind) quiet.wind->gust = hydro::GustSpectrum::none;
+  for (BodyDef& b : quiet.bodies) b.v_WBo = b.w_WB = Vec3::Zero();
+  Simulation scratch(settings, def.world);
+  addBodiesAndForces(scratch, quiet, true);
+  StaticsSettings st;
+  for (const BodyDef& b : def.bodies) st.bodies.push_back(StaticsBodyDef{b.locked, b.friction});
+  // DP holds surge, sway and yaw at its setpoint
+  for (const station::DynamicPositioningDef& d : def.positioning) {
+    const BodyId id = scratch.world().find(d.vessel);
+    if (id.index < 0) continue;
+    for (int k : {0, 1, 5}) st.bodies[id.index].held[k] = true;
+  }
+  try {
+    return moonpool::solveStatics(scratch, st);
+  } catch (const Error& e) {
+    throw Error(def.file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+StaticsResult solveSceneStatics(const SceneDef& def) { return solveStatics(def, stepSettings(def)); }
+
+std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
+  const SimulationSettings settings = stepSettings(def);
+  auto sim = std::make_unique<Simulation>(settings, def.world);
+  const ScriptTargetsOf targets = addBodiesAndForces(*sim, def, false);
+  ContactMonitorDef contacts = def.contacts;
+  if (def.statics) {
+    StaticsResult statics = solveStatics(def, settings);
+    for (int i = 0; i < sim->world().bodyCount(); ++i)
+      if (statics.bodies[i].dynamic) sim->world().setPose(BodyId{i}, statics.bodies[i].X_WB);
+    for (const auto& [payload, support] : statics.resting)
+      contacts.resting.push_back({sim->world().info(payload).name, sim->world().info(support).name});
+    std::fprintf(stderr, "note: statics: %d iterations, %d force evaluations, %.3g s\n", statics.iterations,
+                 statics.evaluations, statics.wall_time);
+    sim->addInspector(std::make_unique<StaticsReport>(std::move(statics), StaticsSettings{}.tolerance));
+  }
   if (!def.operation.empty()) {
     try {
-      sim->addInspector(std::make_unique<crane::OperationScript>(def.operation, crane::ScriptTargets{gear, couplings, positioning}));
+      sim->addInspector(std::make_unique<crane::OperationScript>(
+          def.operation, crane::ScriptTargets{targets.gear, targets.couplings, targets.positioning}));
     } catch (const Error& e) {
       throw Error(def.file.string() + ": " + e.what());
     }
   }
   try {
-    sim->addInspector(std::make_unique<ContactMonitor>(sim->world(), def.contacts));
+    sim->addInspector(std::make_unique<ContactMonitor>(sim->world(), contacts));
   } catch (const Error& e) {
     throw Error(def.file.string() + ": contacts: " + e.what());
   }

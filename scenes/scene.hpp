@@ -10,6 +10,7 @@
 
 #include "engine/body_def.hpp"
 #include "engine/simulation.hpp"
+#include "engine/statics.hpp"
 #include "engine/world.hpp"
 #include "crane/couplings.hpp"
 #include "crane/mating.hpp"
@@ -32,6 +33,11 @@ struct SceneDef {
   unsigned long long seed = 1;
   SimulationSettings simulation;
   WorldSettings world;
+  // simulation.statics: start from the static equilibrium (default on when a body floats or
+  // the scene has lines or mooring); simulation.statistics_from: statistics and criteria leave
+  // out what comes before this time [s]
+  bool statics = false;
+  double statistics_from = 0.0;
   std::vector<BodyDef> bodies;
   std::optional<hydro::OceanDef> ocean;                // when the scene has water
   std::vector<std::optional<hydro::HydroBodyDef>> hydro;  // per body, parallel to bodies
@@ -59,7 +65,13 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
                    std::optional<unsigned long long> seed = std::nullopt);
 
 // A simulation with the scene's bodies and force models, not yet finalized (tests may add
-// models before finalize()).
+// models before finalize()). With def.statics the bodies start at the static equilibrium
+// (engine/statics.hpp), reported in the summary section "statics"; throws Error naming the
+// body when there is none.
 std::unique_ptr<Simulation> buildSimulation(const SceneDef& def);
+
+// The static equilibrium of the scene (waves and gusts off, at rest), solved on a scratch copy
+// of its simulation; buildSimulation() starts from it.
+StaticsResult solveSceneStatics(const SceneDef& def);
 
 }  // namespace moonpool::scene

@@ -9,6 +9,8 @@ simulation:
   dt: 0.01
   duration: 30
   seed: 7
+  # a drop test: the box starts where it is released
+  statics: off
 output:
   interval: 0.05
 environment:

@@ -206,14 +206,18 @@ class Solver {
   bool newton() {
     last_r_ = residual(X_);
     const int m = static_cast<int>(dofs_.size());
-    constexpr double h = 1e-5;  // [m] forward-difference step: well above the round-off of the forces
+    // [m] central-difference step: well above the round-off of the forces; central, so that a
+    // line at the edge of slack (a wire at its unstretched length) shows half its stiffness
+    // rather than none
+    constexpr double h = 1e-5;
     for (int it = 0; it < set_.max_iterations; ++it) {
       if (error(last_r_) <= set_.tolerance) return true;
       Eigen::MatrixXd J(m, m);
       for (int j = 0; j < m; ++j) {
         Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
         u[j] = h;
-        J.col(j) = (residual(moved(X_, u)) - last_r_) / h;
+        const Eigen::VectorXd r_plus = residual(moved(X_, u));
+        J.col(j) = (r_plus - residual(moved(X_, -u))) / (2.0 * h);
       }
       // least-squares Newton step; directions without stiffness (and without load) get none
       Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -227,17 +231,35 @@ class Solver {
       }
       du *= scale;
       ++result_.iterations;
-      // backtracking on the residual norm
+      // backtracking on the residual norm along the Newton step; where that finds no descent
+      // (a kink of a tension-only line or a capture region in the step), Levenberg-Marquardt
+      // steps that turn towards the steepest descent as the damping grows
       const double f0 = last_r_.squaredNorm();
       bool accepted = false;
-      for (int k = 0; k < 40 && !accepted; ++k, du *= 0.5) {
-        const std::vector<Pose> X = moved(X_, du);
-        const Eigen::VectorXd r = residual(X);
-        if (r.squaredNorm() < f0) {
-          X_ = X;
-          last_r_ = r;
-          accepted = true;
+      auto search = [&](Eigen::VectorXd step, int halvings) {
+        for (int k = 0; k < halvings && !accepted; ++k, step *= 0.5) {
+          const std::vector<Pose> X = moved(X_, step);
+          const Eigen::VectorXd r = residual(X);
+          if (r.squaredNorm() < f0) {
+            X_ = X;
+            last_r_ = r;
+            accepted = true;
+          }
         }
+      };
+      search(du, 20);
+      const Eigen::MatrixXd JtJ = J.transpose() * J;
+      const double d_max = JtJ.diagonal().maxCoeff();
+      for (double lambda = 1e-6; lambda <= 1e6 && !accepted; lambda *= 100.0) {
+        Eigen::MatrixXd A = JtJ;
+        A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12 * d_max).matrix();
+        Eigen::VectorXd step = -A.ldlt().solve(J.transpose() * last_r_);
+        double s = 1.0;
+        for (std::size_t d = 0; d < dofs_.size(); ++d) {
+          const double limit = dofs_[d].second < 3 ? set_.max_step : set_.max_rotation * groups_[dofs_[d].first].size;
+          if (std::abs(step[d]) > limit) s = std::min(s, limit / std::abs(step[d]));
+        }
+        search(s * step, 8);
       }
       // no descent left: at the round-off of the forces, or no equilibrium
       if (!accepted) {

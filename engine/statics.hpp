@@ -4,9 +4,10 @@
 // couplings, current, mean wind), evaluated through Simulation::evaluateWrenches() at rest.
 //
 // Method: Newton's method on the 6N pose residual (net force and moment about each centre of
-// gravity), with a forward-difference Jacobian of those force models, a pseudo-inverse step (a
+// gravity), with a central-difference Jacobian of those force models, a pseudo-inverse step (a
 // free-floating body has no stiffness in surge, sway and yaw: those directions get no step), a
-// limit on the step size and a backtracking line search on the residual norm. Newton rather
+// limit on the step size and a backtracking line search on the residual norm, falling back to
+// Levenberg-Marquardt steps where the Newton direction finds no descent. Newton rather
 // than a pseudo-dynamic relaxation: the scenes couple soft modes (a vessel's surge through a
 // hanging hook, a spar's yaw on catenaries) with stiff ones (steel wires, lifting arms), so a
 // relaxation needs a step for the stiffest and thousands of them for the softest, where Newton

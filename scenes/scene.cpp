@@ -504,11 +504,13 @@ StaticsResult solveStatics(const SceneDef& def, const SimulationSettings& settin
   if (quiet.ocean) quiet.ocean->sea.systems.clear();
   if (quiet.wind) quiet.wind->gust = hydro::GustSpectrum::none;
   for (BodyDef& b : quiet.bodies) b.v_WBo = b.w_WB = Vec3::Zero();
+  // DP holds surge, sway and yaw at its setpoint (held below); its controller, whose filters and
+  // rate limits carry state from one evaluation to the next, stays out of the residual
+  quiet.positioning.clear();
   Simulation scratch(settings, def.world);
   addBodiesAndForces(scratch, quiet, true);
   StaticsSettings st;
   for (const BodyDef& b : def.bodies) st.bodies.push_back(StaticsBodyDef{b.locked, b.friction});
-  // DP holds surge, sway and yaw at its setpoint
   for (const station::DynamicPositioningDef& d : def.positioning) {
     const BodyId id = scratch.world().find(d.vessel);
     if (id.index < 0) continue;

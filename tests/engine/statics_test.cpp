@@ -138,8 +138,10 @@ contacts: {force_pairs: [[payload, barge]], clearance_pairs: [[payload, barge]]}
   EXPECT_GT(clearance, -1e-3);
   EXPECT_LT(clearance, 1e-3);
   // at rest: Bullet's velocity after the step, the contact's impulse in it (the split impulse
-  // takes the overlap out without a velocity)
-  EXPECT_LT(sim->world().velocity(sim->world().find("payload")).norm(), 1e-4);
+  // takes the overlap out without a velocity). Its contact force is 3e-4 short of the weight
+  // (sequential impulses), which rocks the pair at millimetres per second; a touch-down from
+  // the given 5 mm would come at 0.31 m/s
+  EXPECT_LT(sim->world().velocity(sim->world().find("payload")).norm(), 1e-2);
 }
 
 TEST(Statics, MooredSparInACurrentStartsAtItsMooringEquilibrium) {

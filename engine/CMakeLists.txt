@@ -10,5 +10,5 @@ add_library(moonpool_engine
   tri_mesh.cpp
   world.cpp)
 target_include_directories(moonpool_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(moonpool_engine PUBLIC PkgConfig::BULLET Eigen3::Eigen PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+target_link_libraries(moonpool_engine PUBLIC PkgConfig::BULLET Eigen3::Eigen PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenSSL::Crypto)
 moonpool_warnings(moonpool_engine)

@@ -119,10 +119,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "moonpool test: run it through the ./moonpool script at the repository root\n");
     return 1;
   } catch (const Error& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: %s\n", printable(e.what()).c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "internal error: %s\n", e.what());
+    std::fprintf(stderr, "internal error: %s\n", printable(e.what()).c_str());
     return 3;
   }
 }

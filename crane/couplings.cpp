@@ -19,10 +19,16 @@ bool finite(double x) { return std::isfinite(x); }
 
 bool unit(const Vec3& v) { return v.allFinite() && std::abs(v.norm() - 1.0) < 1e-6; }
 
-// the stiffness and curve of a force law: a curve wins over the stiffness
+// the stiffness and curve of a force law: a curve wins over the stiffness. A spring-damper may
+// have no stiffness (a pure dashpot, such as a wave-energy power take-off), when it damps.
 void lawProblems(std::vector<std::string>& p, const std::string& who, double stiffness, const CurveDef& curve,
-                 double damping) {
-  if (curve.empty()) need(p, stiffness > 0.0 && finite(stiffness), who + ": stiffness must be > 0 N/m");
+                 double damping, bool dashpot_allowed = false) {
+  if (curve.empty() && dashpot_allowed) {
+    need(p, stiffness >= 0.0 && finite(stiffness), who + ": stiffness must be >= 0 N/m");
+    need(p, stiffness > 0.0 || damping > 0.0, who + ": stiffness and damping are both 0: it would do nothing");
+  } else if (curve.empty()) {
+    need(p, stiffness > 0.0 && finite(stiffness), who + ": stiffness must be > 0 N/m");
+  }
   for (std::string& s : curve.validate(who + ": curve")) p.push_back(std::move(s));
   need(p, damping >= 0.0 && finite(damping), who + ": damping must be >= 0 N s/m");
 }
@@ -171,7 +177,7 @@ std::vector<std::string> SpringDamperDef::validate() const {
   bodiesProblems(p, w, body_a, body_b, "body_a", "body_b");
   need(p, p_A.allFinite() && p_B.allFinite(), w + ": a point is not finite");
   need(p, rest_length >= 0.0 && finite(rest_length), w + ": rest_length must be >= 0 m");
-  lawProblems(p, w, stiffness, curve, damping);
+  lawProblems(p, w, stiffness, curve, damping, true);
   return p;
 }
 
@@ -361,7 +367,7 @@ void Couplings::checkStability(const World& world, double dt) const {
       Load& l = loads[id.index];
       l.k += k;
       l.c += c;
-      if (k > l.k_max) {
+      if (k > l.k_max || l.stiffest.empty()) {
         l.k_max = k;
         l.stiffest = what + " '" + e.name + "'";
       }

@@ -138,7 +138,7 @@ struct SpringDamperDef {
   std::string body_b;                // empty: fixed in W
   Vec3 p_B = Vec3::Zero();           // [m], b's frame
   double rest_length = 0.0;          // [m]
-  double stiffness = 1e5;            // [N/m], used when curve is empty
+  double stiffness = 1e5;            // [N/m], used when curve is empty; 0: a pure dashpot
   CurveDef curve;                    // tension [N] against extension [m], both signs
   double damping = 0.0;              // [N s/m]
   SpringMode mode = SpringMode::Both;

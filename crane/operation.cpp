@@ -84,7 +84,8 @@ std::vector<std::string> OperationScript::bind(const ChannelSet& channels) {
     if (actions_[i].channel.empty()) continue;
     for (const Channel& c : channels.all())
       if (c.name == actions_[i].channel) channels_[i] = &c;
-    if (!channels_[i]) missing.push_back(actions_[i].channel);
+    if (!channels_[i])
+      missing.push_back("operation: action '" + actions_[i].name + "': when: no output channel named '" + actions_[i].channel + "'");
   }
   return missing;
 }

@@ -22,14 +22,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/error.hpp"
 #include "hydro/database.hpp"
 
 namespace moonpool::hydro {
 
-// malformed input; what() is "FILE:LINE: what was expected"
-class HydroFileError : public std::runtime_error {
+// malformed input; what() is "FILE:LINE: what was expected". A bad-input Error like any other.
+class HydroFileError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 struct WamitReadOptions {

@@ -309,10 +309,12 @@ hydro::HydroBodyDef readHydroBody(Reader& r, const BodyDef& body, double rho, do
     l.X_BR = makePose(d.vec3("origin", Vec3::Zero()), rotationFromRpy(d.quantity3("rpy", "rpy_deg", kDeg).value_or(Vec3::Zero())));
     if (d.has("file")) {
       l.file = d.path("file");
+      l.where = d.where("file");
       l.body = static_cast<int>(d.integer("body", 0));
       d.require("body", l.body >= 0, ">= 0 (the database body's index)");
     } else {
       Reader s = d.map("solve");
+      l.where = d.where("solve");
       l.file = solveDatabase(s, body, l.X_BR, rho, g);
     }
     l.radiation = d.choice("radiation", {"convolution", "state_space"}, "convolution") == "state_space"

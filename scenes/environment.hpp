@@ -28,6 +28,7 @@ struct DatabaseLink {
   hydro::DatabaseExcitation excitation = hydro::DatabaseExcitation::linear_full;
   bool coupled = true;             // the body-to-body terms of a multi-body database
   std::optional<Vec3> equilibrium; // where R is at equilibrium (default: where it starts) [m]
+  std::string where;               // "file:line:column: key path" of database.file (or .solve), for errors
 };
 
 // a body's hydro: section; the body's shapes give its mesh unless hydro.mesh is set. A

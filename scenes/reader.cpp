@@ -42,10 +42,14 @@ const Node* Reader::get(const std::string& key) {
 
 const Node* Reader::node(const std::string& key) { return get(key); }
 
-void Reader::fail(const std::string& key, const std::string& message) const {
+std::string Reader::where(const std::string& key) const {
   const Node* n = key.empty() ? &node_ : node_.find(key);
   const Origin& o = n ? n->origin : node_.origin;
-  throw Error(o.str() + ": " + (key.empty() ? (path_.empty() ? "scene" : path_) : keyPath(key)) + ": " + message);
+  return o.str() + ": " + (key.empty() || !n ? (path_.empty() ? "scene" : path_) : keyPath(key));
+}
+
+void Reader::fail(const std::string& key, const std::string& message) const {
+  throw Error(where(key) + ": " + message);
 }
 
 double Reader::toNumber(const Node& n, const std::string& key) const {

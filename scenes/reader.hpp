@@ -50,6 +50,9 @@ class Reader {
   Reader map(const std::string& key);
   std::vector<Reader> maps(const std::string& key);
 
+  // "file:line:column: key.path" of a key (of the mapping when key is empty or absent), for errors
+  // found later, when the scene is built
+  std::string where(const std::string& key) const;
   // errors at a key (or at the mapping itself when key is empty)
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   // the value at key must satisfy ok, else "key: must be <what> (got v)"

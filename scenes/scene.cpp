@@ -300,6 +300,8 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     def.video = readVideo(v, def.bodies);
   }
   r.finish();
+  checkReferences(root);
+  def.channel_references = channelReferences(root);
   return def;
 }
 
@@ -330,7 +332,15 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
   for (const auto& l : def.databases)
     if (l && std::find(files.begin(), files.end(), l->file) == files.end()) files.push_back(l->file);
   for (const auto& file : files) {
-    auto db = std::make_shared<hydro::HydroDatabase>(hydro::readDatabase(file));
+    std::shared_ptr<hydro::HydroDatabase> db;
+    const std::string& where = std::find_if(def.databases.begin(), def.databases.end(), [&](const auto& l) {
+                                 return l && l->file == file;
+                               })->value().where;
+    try {
+      db = std::make_shared<hydro::HydroDatabase>(hydro::readDatabase(file));
+    } catch (const Error& e) {  // the readers say "FILE:LINE: what was expected"
+      throw Error(where + ": cannot read the hydrodynamic database: " + e.what());
+    }
     hydro::DatabaseBodyDef d;
     d.database = db;
     d.waves = &ocean.waves();
@@ -338,7 +348,7 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
       const auto& l = def.databases[i];
       if (!l || l->file != file) continue;
       if (l->body >= db->bodyCount())
-        throw Error(file.string() + ": body '" + def.bodies[i].name + "' asks for database body " +
+        throw Error(l->where + ": body '" + def.bodies[i].name + "' asks for database body " +
                     std::to_string(l->body) + " but the database has " + std::to_string(db->bodyCount()));
       // the equilibrium keeps the starting orientation: a decay test starts displaced
       std::optional<Pose> X_WR0;

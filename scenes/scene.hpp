@@ -19,6 +19,7 @@
 #include "render/run_video.hpp"
 #include "scenes/environment.hpp"
 #include "scenes/operations.hpp"
+#include "scenes/references.hpp"
 #include "station/dynamic_positioning.hpp"
 #include "station/mooring.hpp"
 
@@ -48,6 +49,7 @@ struct SceneDef {
   std::optional<crane::MatingDef> mating;               // a lowered body landing on another
   std::optional<hydro::WindDef> wind;                    // environment.wind
   std::vector<hydro::CoefficientLoadDef> flow_loads;     // every body's wind_loads and current_loads
+  std::vector<ChannelReference> channel_references;     // output channels the scene reads, and where
 };
 
 // What the renderer draws of a scene: its bodies' meshes and colours, and its sea.

@@ -3,6 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <filesystem>
 #include <set>
 
 #include "engine/error.hpp"
@@ -10,9 +13,26 @@
 namespace moonpool::scene {
 namespace {
 
-Node convert(const YAML::Node& y, const std::string& file) {
+// A few hundred bytes of nested anchors and aliases can stand for billions of values (each alias
+// is a copy here), and deep nesting can exhaust the stack: a scene is bounded in both.
+constexpr std::size_t kMaxNodes = 200000;
+constexpr int kMaxDepth = 64;
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+struct Budget {
+  std::string file;
+  std::size_t nodes = 0;
+};
+
+Node convert(const YAML::Node& y, Budget& budget, int depth) {
+  const std::string& file = budget.file;
   Node n;
   n.origin = {file, y.Mark().line + 1, y.Mark().column + 1};
+  if (++budget.nodes > kMaxNodes)
+    throw Error(n.origin.str() + ": the YAML expands to more than " + std::to_string(kMaxNodes) +
+                " values (aliases of anchors nested in each other?); a scene may hold at most that many");
+  if (depth > kMaxDepth)
+    throw Error(n.origin.str() + ": the YAML is nested more than " + std::to_string(kMaxDepth) + " levels deep");
   switch (y.Type()) {
     case YAML::NodeType::Scalar:
       n.kind = Node::Kind::Scalar;
@@ -20,23 +40,29 @@ Node convert(const YAML::Node& y, const std::string& file) {
       break;
     case YAML::NodeType::Sequence:
       n.kind = Node::Kind::Sequence;
-      for (const auto& item : y) n.items.push_back(convert(item, file));
+      for (const auto& item : y) n.items.push_back(convert(item, budget, depth + 1));
       break;
     case YAML::NodeType::Map:
       n.kind = Node::Kind::Map;
       for (const auto& kv : y) {
         Node::Entry e;
-        e.key = kv.first.Scalar();
         e.key_origin = {file, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+        if (!kv.first.IsScalar()) throw Error(e.key_origin.str() + ": a key must be a plain name, not a list or mapping");
+        e.key = kv.first.Scalar();
         if (n.find(e.key))
           throw Error(e.key_origin.str() + ": key '" + e.key + "' appears twice in the same mapping");
-        e.value = convert(kv.second, file);
+        e.value = convert(kv.second, budget, depth + 1);
         n.entries.push_back(std::move(e));
       }
       break;
     default: n.kind = Node::Kind::Null; break;
   }
   return n;
+}
+
+Node convert(const YAML::Node& y, const std::string& file) {
+  Budget budget{file};
+  return convert(y, budget, 0);
 }
 
 // deep merge: keys of over replace those of base; maps merge recursively
@@ -55,6 +81,10 @@ void merge(Node& base, Node over) {
 void resolveIncludes(Node& n, const std::filesystem::path& dir, std::set<std::filesystem::path>& stack);
 
 Node loadFile(const std::filesystem::path& file, std::set<std::filesystem::path>& stack) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw Error(file.string() + ": not a regular file");
+  if (std::filesystem::file_size(file, ec) > kMaxFileBytes)
+    throw Error(file.string() + ": larger than " + std::to_string(kMaxFileBytes >> 20) + " MB; a scene file is text of a few kB");
   YAML::Node y;
   try {
     y = YAML::LoadFile(file.string());
@@ -65,10 +95,9 @@ Node loadFile(const std::filesystem::path& file, std::set<std::filesystem::path>
                 ": malformed YAML: " + e.msg);
   }
   Node n = convert(y, file.string());
-  if (n.kind == Node::Kind::Null) {
-    n.kind = Node::Kind::Map;
-    n.origin = {file.string(), 1, 1};
-  }
+  // an empty file (or one of comments only) is a mistake, not an empty scene
+  if (n.kind == Node::Kind::Null)
+    throw Error(file.string() + ":1:1: the file holds no keys (it is empty or only comments)");
   resolveIncludes(n, file.parent_path(), stack);
   return n;
 }
@@ -188,8 +217,10 @@ void applyOverride(Node& root, const std::string& assignment) {
     const std::string here = walked.empty() ? part : walked + "." + part;
     if (n->kind == Node::Kind::Sequence) {
       Node* next = nullptr;
-      const bool numeric = std::all_of(part.begin(), part.end(), ::isdigit);
-      if (numeric && std::stoul(part) < n->items.size()) next = &n->items[std::stoul(part)];
+      std::size_t index = 0;
+      const auto parsed = std::from_chars(part.data(), part.data() + part.size(), index);
+      if (parsed.ec == std::errc() && parsed.ptr == part.data() + part.size() && index < n->items.size())
+        next = &n->items[index];
       for (Node& item : n->items) {
         const Node* name = item.find("name");
         if (!next && name && name->scalar == part) next = &item;

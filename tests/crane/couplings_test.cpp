@@ -408,6 +408,37 @@ TEST(SpringDamper, StaticStretchAndPeriod) {
   }
 }
 
+// stiffness 0: a pure dashpot (a wave-energy power take-off). A mass falling from rest on a
+// vertical dashpot of damping c: v(t) = -(m g / c)(1 - exp(-c t / m)).
+TEST(SpringDamper, PureDashpot) {
+  const double m = 1000, c = 2000, dt = 0.005;
+  auto sim = makeSim(dt, kG);
+  addMass(sim->world(), "mass", m, Vec3(0, 0, 0));
+  CouplingsDef def;
+  SpringDamperDef s;
+  s.name = "pto";
+  s.p_A = Vec3(0, 0, 10);
+  s.body_b = "mass";
+  s.rest_length = 10.0;
+  s.stiffness = 0.0;
+  s.damping = c;
+  def.springs = {s};
+  EXPECT_TRUE(s.validate().empty());
+  sim->addModel(std::make_unique<Couplings>(def, sim->world(), dt));
+  sim->finalize();
+  while (sim->time() < 1.5 - 1e-9) sim->step();
+  const double v = channel(*sim, "mass.vz").read(), exact = -(m * kG / c) * (1 - std::exp(-c * 1.5 / m));
+  // the explicit step's error on this first-order decay is of order c dt / m = 1 % of the
+  // transient, which is e^-3 = 5 % of the speed here: below 1e-3 of it
+  EXPECT_NEAR(v / exact, 1.0, 1e-3);
+  // and no stiffness: the tension is the damper's alone, c times the stretching rate (the force
+  // takes the half-step velocity: c a dt / 2 = 2.5 N off the output speed's)
+  EXPECT_NEAR(channel(*sim, "pto.tension").read(), -c * v, 1e-3 * m * kG);
+  SpringDamperDef idle = s;
+  idle.damping = 0.0;
+  EXPECT_FALSE(idle.validate().empty());  // neither stiffness nor damping: a mistake
+}
+
 TEST(SpringDamper, ModesAndCurve) {
   World world;
   const BodyId body = addMass(world, "mass", 1000, Vec3(0, 0, -2.9));  // 0.1 m shorter than rest

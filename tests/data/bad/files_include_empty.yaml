@@ -1,0 +1,2 @@
+name: x
+include: parts/empty.yaml

@@ -1,0 +1,1 @@
+include: parts/a_list.yaml

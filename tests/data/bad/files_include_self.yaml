@@ -1,0 +1,2 @@
+name: self
+include: files_include_self.yaml

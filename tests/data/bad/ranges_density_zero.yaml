@@ -1,0 +1,2 @@
+environment:
+  water: {density: 0}

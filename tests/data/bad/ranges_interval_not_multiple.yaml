@@ -1,0 +1,4 @@
+simulation:
+  dt: 0.01
+output:
+  interval: 0.015

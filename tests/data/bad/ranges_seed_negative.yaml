@@ -1,0 +1,2 @@
+simulation:
+  seed: -3

@@ -1,0 +1,2 @@
+environment:
+  waves: {type: jonswap, hs: -2, tp: 8}

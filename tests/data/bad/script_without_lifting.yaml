@@ -1,0 +1,7 @@
+bodies:
+  - name: box
+    mass_t: 10
+    shapes: [{type: box, size: [2, 2, 2]}]
+    position: [0, 0, 5]
+operation:
+  - {at: 1, winch: w, speed: 1}

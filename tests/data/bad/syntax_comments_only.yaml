@@ -1,0 +1,3 @@
+# a scene to be written
+# later
+

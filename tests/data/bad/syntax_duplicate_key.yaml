@@ -1,0 +1,3 @@
+simulation:
+  dt: 0.01
+  dt: 0.02

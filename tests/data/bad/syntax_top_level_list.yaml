@@ -1,0 +1,2 @@
+- name: box
+- name: other

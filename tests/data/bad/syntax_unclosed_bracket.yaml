@@ -1,0 +1,2 @@
+name: x
+bodies: [{name: a, mass_t: 1

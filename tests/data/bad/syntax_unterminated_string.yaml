@@ -1,0 +1,2 @@
+name: "never ends
+simulation: {dt: 0.01}

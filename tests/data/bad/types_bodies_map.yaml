@@ -1,0 +1,2 @@
+bodies:
+  box: {mass_t: 1}

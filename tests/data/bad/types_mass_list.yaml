@@ -1,0 +1,5 @@
+bodies:
+  - name: box
+    mass_t: [10, 20]
+    shapes: [{type: box, size: [2, 2, 2]}]
+    position: [0, 0, 5]

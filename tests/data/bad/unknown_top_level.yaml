@@ -1,0 +1,2 @@
+bodys:
+  - name: box

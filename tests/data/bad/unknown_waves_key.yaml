@@ -1,0 +1,2 @@
+environment:
+  waves: {type: jonswap, hz: 2, tp: 8}

@@ -101,8 +101,10 @@ int runScene(const RunRequest& req) {
   scene::SceneDef def = scene::loadScene(file, req.overrides, req.seed);
   if (req.video) def.video.enabled = true;
   auto sim = scene::buildSimulation(def);
-  sim->finalize();
+  scene::finalizeScene(*sim, def.channel_references);
   const auto dir = req.out.value_or(defaultOutDir(def.name));
+  if (const auto moved = prepareRunFolder(dir); !moved.empty())
+    std::fprintf(stderr, "note: %s held an earlier run: moved it to %s\n", dir.c_str(), moved.c_str());
   RunOutput out(dir, runInfo(def, sim->settings().dt), sim->channels().all());
 
   std::unique_ptr<render::RunVideo> video;
@@ -159,6 +161,10 @@ int runScene(const RunRequest& req) {
   if (!status.reason.empty()) std::printf("  reason: %s\n", status.reason.c_str());
   std::printf("results: %s\n  time series: %s\n  summary:     %s\n%s%s", dir.c_str(), (dir / "timeseries.csv").c_str(),
               (dir / "summary.json").c_str(), video_line.c_str(), report_line.c_str());
+  if (!out.writeError().empty()) {
+    std::fprintf(stderr, "error: %s; summary.json says stopped, not completed\n", out.writeError().c_str());
+    return 1;
+  }
   if (status.state == "completed") return 0;
   return g_stop.load() ? 130 : 2;
 }
@@ -201,7 +207,7 @@ int checkScene(const std::string& arg, const std::vector<std::string>& overrides
   const scene::SceneDef def = scene::loadScene(file, overrides);
   // building the simulation runs the remaining checks (meshes, body definitions)
   auto sim = scene::buildSimulation(def);
-  sim->finalize();
+  scene::finalizeScene(*sim, def.channel_references);
   std::printf("%s: valid. %zu bodies, %.0f s at dt = %g s, %zu output channels every %g s\n", file.c_str(),
               def.bodies.size(), def.simulation.duration, sim->settings().dt, sim->channels().all().size(),
               def.simulation.output_interval);

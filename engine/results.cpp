@@ -1,7 +1,10 @@
 #include "engine/results.hpp"
 
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -38,18 +41,43 @@ std::string formatNumber(double v) {
   return std::string(buf, r.ptr);
 }
 
+std::filesystem::path prepareRunFolder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::filesystem::path moved;
+  if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
+    if (!fs::exists(dir / "summary.json") && !fs::exists(dir / "timeseries.csv"))
+      throw Error(dir.string() + ": the folder holds files that are not a Moonpool run; give --out a new or empty folder");
+    if (fs::equivalent(dir, fs::current_path(), ec))
+      throw Error(dir.string() + ": is the current folder and holds a run; give --out a folder of its own");
+    std::string stem = dir.string();
+    while (stem.size() > 1 && stem.back() == '/') stem.pop_back();
+    moved = stem + ".previous";
+    for (int i = 2; fs::exists(moved); ++i) moved = stem + ".previous-" + std::to_string(i);
+    fs::rename(stem, moved, ec);
+    if (ec) throw Error(dir.string() + ": holds an earlier run, which cannot be moved aside to " + moved.string() + ": " + ec.message());
+  } else if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw Error(dir.string() + ": exists and is not a folder");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("cannot create the results folder " + dir.string() + ": " + ec.message());
+  return moved;
+}
+
 RunOutput::RunOutput(std::filesystem::path dir, RunInfo info, const std::vector<Channel>& channels)
     : dir_(std::move(dir)), info_(std::move(info)), channels_(channels), stats_(channels.size()) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   const auto csv_path = dir_ / "timeseries.csv";
-  csv_ = std::fopen(csv_path.c_str(), "w");
+  // read and write: a folder deleted during the run is made again from what this file holds
+  csv_ = std::fopen(csv_path.c_str(), "w+");
   if (!csv_) throw Error("cannot write " + csv_path.string() + ": " + std::strerror(errno));
   line_ = "t";
   for (const Channel& c : channels_) line_ += "," + c.name;
   line_ += "\n";
-  std::fputs(line_.c_str(), csv_);
-  std::fflush(csv_);
+  if (std::fputs(line_.c_str(), csv_) < 0 || std::fflush(csv_) != 0)
+    throw Error("cannot write " + csv_path.string() + ": " + std::strerror(errno));
+  bytes_ = static_cast<long>(line_.size());
 }
 
 RunOutput::~RunOutput() {
@@ -67,8 +95,43 @@ void RunOutput::writeRow(double t) {
     line_ += formatNumber(v);
   }
   line_ += '\n';
-  std::fputs(line_.c_str(), csv_);
+  if (write_error_.empty() && (std::fputs(line_.c_str(), csv_) < 0 || std::fflush(csv_) != 0)) {
+    // cut a part-written row off, so that the file ends at a whole row
+    const int err = errno;
+    std::clearerr(csv_);
+    if (ftruncate(fileno(csv_), bytes_) == 0) std::fseek(csv_, bytes_, SEEK_SET);
+    char at[32];
+    std::snprintf(at, sizeof at, "%.12g", t);
+    write_error_ = "cannot write " + (dir_ / "timeseries.csv").string() + " at t = " + at + " s (" + std::strerror(err) +
+                   "): it holds the " + std::to_string(rows_) + " rows before";
+  }
+  if (!write_error_.empty()) throw Error(write_error_);
+  ++rows_;
+  bytes_ += static_cast<long>(line_.size());
+}
+
+void RunOutput::recoverDeletedFolder() {
+  struct stat st {};
+  if (fstat(fileno(csv_), &st) != 0 || st.st_nlink > 0) return;
+  // the file is open, its rows are still readable: write them into a new folder of the same name
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  const auto csv_path = dir_ / "timeseries.csv";
+  std::FILE* fresh = std::fopen(csv_path.c_str(), "w+");
+  if (!fresh) throw Error("the results folder " + dir_.string() + " was deleted during the run and cannot be made again: " + std::strerror(errno));
   std::fflush(csv_);
+  std::rewind(csv_);
+  char buf[1 << 16];
+  long copied = 0;
+  for (std::size_t n; copied < bytes_ && (n = std::fread(buf, 1, sizeof buf, csv_)) > 0; copied += static_cast<long>(n))
+    std::fwrite(buf, 1, std::min<std::size_t>(n, static_cast<std::size_t>(bytes_ - copied)), fresh);
+  const bool ok = std::fflush(fresh) == 0;
+  std::fclose(csv_);
+  csv_ = fresh;
+  std::fseek(csv_, bytes_, SEEK_SET);
+  if (!ok) throw Error("the results folder " + dir_.string() + " was deleted during the run; writing it again failed: " + std::strerror(errno));
+  std::fprintf(stderr, "warning: the results folder %s was deleted during the run: made it again with the %ld rows so far\n",
+               dir_.c_str(), rows_);
 }
 
 namespace {
@@ -118,14 +181,23 @@ void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryI
                       {"real_time_factor", rtf},
                       {"peak_memory_MiB", peakMemoryMiB()}};
 
+  recoverDeletedFolder();
   const auto path = dir_ / "summary.json";
   const auto tmp = dir_ / "summary.json.tmp";
   {
     std::ofstream out(tmp);
     out << j.dump(2) << "\n";
-    if (!out) throw Error("cannot write " + tmp.string());
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw Error((write_error_.empty() ? "" : write_error_ + "; ") + "cannot write " + path.string() +
+                  " (disk full or the folder not writable): the previous summary stays, not marked completed");
+    }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error("cannot write " + path.string() + ": " + ec.message());
 }
 
 double peakMemoryMiB() {

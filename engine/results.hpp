@@ -44,6 +44,13 @@ struct RunStatus {
   double wall_time = 0.0;         // [s]
 };
 
+// A results folder for a new run. A folder that holds an earlier run (summary.json or
+// timeseries.csv) is renamed to DIR.previous (DIR.previous-2, ... when taken), so that the new
+// run's files never sit beside the old ones and no finished result is lost; returns where it
+// went (empty when nothing moved). A folder that holds other files is refused (Error): it is not
+// a run, and nothing of the user's is moved. The folder is created; Error when it cannot be.
+std::filesystem::path prepareRunFolder(const std::filesystem::path& dir);
+
 class RunOutput {
  public:
   // creates dir if needed; throws Error when it cannot write there
@@ -53,11 +60,17 @@ class RunOutput {
   RunOutput& operator=(const RunOutput&) = delete;
 
   const std::filesystem::path& dir() const { return dir_; }
-  void writeRow(double t);  // samples every channel
+  // samples every channel; Error when the row cannot be written (disk full): the file then ends
+  // at the last whole row, and every later call fails the same way
+  void writeRow(double t);
+  long rows() const { return rows_; }
+  const std::string& writeError() const { return write_error_; }  // "" while rows are written
   void addEvent(Event e) { events_.push_back(std::move(e)); }
   const std::vector<Event>& events() const { return events_; }
   const std::vector<ChannelStats>& stats() const { return stats_; }
-  // write summary.json atomically, with the models' figures
+  // write summary.json atomically, with the models' figures; Error when it cannot (the previous
+  // summary stays). When the folder was deleted while the run wrote it, it is made again first,
+  // with the time series so far (read back from the still open file).
   void writeSummary(const RunStatus& status, const std::vector<SummaryItem>& items = {});
 
  private:
@@ -68,6 +81,10 @@ class RunOutput {
   std::vector<Event> events_;
   std::FILE* csv_ = nullptr;
   std::string line_;
+  long rows_ = 0;
+  long bytes_ = 0;            // of the whole rows written
+  std::string write_error_;   // set by the first failed row
+  void recoverDeletedFolder();
 };
 
 // peak resident memory of this process [MiB]

@@ -112,7 +112,7 @@ void Simulation::finalize() {
   for (const auto& i : inspectors_) i->addChannels(channels_);
   for (const auto& i : inspectors_)
     if (const auto missing = i->bind(channels_); !missing.empty())
-      throw Error("no output channel '" + missing.front() + "' (asked for by a criterion)");
+      throw Error(missing.front());
   finalized_ = true;
 }
 
@@ -251,7 +251,14 @@ RunStatus Simulation::run(RunOutput* out, const ProgressFn& progress, const std:
     world_.applyWrenches(total_, added_mass_, couplings_);
     if (out)
       for (Event& e : takeEvents()) out->addEvent(std::move(e));
-    if (out && steps_ % out_every == 0) out->writeRow(time());
+    if (out && steps_ % out_every == 0) {
+      try {
+        out->writeRow(time());
+      } catch (const Error& e) {  // disk full: stop, keeping the rows written
+        halt(e.what());
+        break;
+      }
+    }
     if (steps_ >= n_steps) {
       status.state = "completed";
       break;

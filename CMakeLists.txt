@@ -21,6 +21,7 @@ find_package(assimp 5.2 CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 # ./moonpool builds on the machine that runs it: its vector units make the panel method's dense
 # complex LU 4-5x faster. The whole project at once (Eigen's fixed-size types must have one
@@ -28,6 +29,20 @@ find_package(Threads REQUIRED)
 # it brings no gain here).
 if(MOONPOOL_NATIVE)
   add_compile_options(-march=native -mno-avx512f)
+endif()
+
+# Sanitizers: -DMOONPOOL_SANITIZE=ON builds everything with AddressSanitizer and
+# UndefinedBehaviorSanitizer (./moonpool test --sanitize, in build-sanitize/);
+# -DMOONPOOL_FUZZ=ON (clang) also builds the libFuzzer targets of tests/fuzz (./moonpool fuzz, in
+# build-fuzz/). See docs/robustness.md.
+option(MOONPOOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOONPOOL_FUZZ "Build the libFuzzer targets (clang; implies MOONPOOL_SANITIZE)" OFF)
+if(MOONPOOL_SANITIZE OR MOONPOOL_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MOONPOOL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # warnings for our own targets only
@@ -46,4 +61,7 @@ add_subdirectory(cli)
 if(MOONPOOL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MOONPOOL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

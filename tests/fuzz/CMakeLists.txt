@@ -1,0 +1,23 @@
+# libFuzzer targets (clang), built with AddressSanitizer and UndefinedBehaviorSanitizer by
+# -DMOONPOOL_FUZZ=ON (see the top-level CMakeLists.txt). Each reads tests/fuzz/<target>/corpus/.
+# ./moonpool fuzz [SECONDS] builds them in build-fuzz/ and runs each (docs/robustness.md).
+# The file readers compile only the sources they need, so that CI builds them in a minute; the
+# scene loader needs the scene library, and with it the whole project.
+function(moonpool_fuzz name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  list(TRANSFORM F_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_executable(fuzz_${name} ${name}.cpp ${F_SOURCES})
+  target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+moonpool_fuzz(scene_tree SOURCES scenes/scene_tree.cpp scenes/reader.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen)
+moonpool_fuzz(scene_loader LIBS moonpool_scenes)
+moonpool_fuzz(wamit_reader SOURCES hydro/wamit_reader.cpp hydro/database.cpp LIBS Eigen3::Eigen)
+moonpool_fuzz(capytaine_reader SOURCES hydro/capytaine_reader.cpp hydro/wamit_reader.cpp hydro/database.cpp
+              LIBS Eigen3::Eigen PkgConfig::NETCDF)
+moonpool_fuzz(panel_mesh_reader SOURCES hydro/bem/mesh_formats.cpp hydro/bem/panel_mesh.cpp engine/mesh_io.cpp
+              engine/tri_mesh.cpp LIBS Eigen3::Eigen assimp::assimp)
+moonpool_fuzz(mesh_loader SOURCES engine/mesh_io.cpp engine/tri_mesh.cpp LIBS Eigen3::Eigen assimp::assimp)

@@ -191,8 +191,11 @@ void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryI
     if (!out) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw Error((write_error_.empty() ? "" : write_error_ + "; ") + "cannot write " + path.string() +
-                  " (disk full or the folder not writable): the previous summary stays, not marked completed");
+      const std::string what = "cannot write " + path.string() +
+                               " (disk full or the folder not writable): the previous summary stays, not marked completed";
+      if (write_error_.empty()) write_error_ = what;
+      else if (write_error_.find(what) == std::string::npos) write_error_ += "; " + what;
+      throw Error(write_error_);
     }
   }
   std::error_code ec;

@@ -64,7 +64,7 @@ class RunOutput {
   // at the last whole row, and every later call fails the same way
   void writeRow(double t);
   long rows() const { return rows_; }
-  const std::string& writeError() const { return write_error_; }  // "" while rows are written
+  const std::string& writeError() const { return write_error_; }  // "" while every write succeeded
   void addEvent(Event e) { events_.push_back(std::move(e)); }
   const std::vector<Event>& events() const { return events_; }
   const std::vector<ChannelStats>& stats() const { return stats_; }
@@ -83,7 +83,7 @@ class RunOutput {
   std::string line_;
   long rows_ = 0;
   long bytes_ = 0;            // of the whole rows written
-  std::string write_error_;   // set by the first failed row
+  std::string write_error_;   // set by the first failed write
   void recoverDeletedFolder();
 };
 

@@ -280,7 +280,12 @@ RunStatus Simulation::run(RunOutput* out, const ProgressFn& progress, const std:
       status.simulated_time = time();
       status.steps = steps_;
       status.wall_time = w;
-      out->writeSummary(status, summaryItems(out->events()));
+      try {
+        out->writeSummary(status, summaryItems(out->events()));
+      } catch (const Error& e) {  // disk full: stop; the final summary says why if it can
+        halt(e.what());
+        break;
+      }
     }
   }
   status.simulated_time = time();

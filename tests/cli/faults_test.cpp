@@ -130,9 +130,11 @@ TEST(Faults, DiskFullStopsWithAClearErrorAndKeepsWholeRows) {
   const auto run = dir / "mnt" / "run";
   const auto r = runProgram(longRun(run));
   EXPECT_EQ(r.exit_code, 1) << r.stdout_text << r.stderr_text;
-  EXPECT_NE(r.stderr_text.find("cannot write " + (run / "timeseries.csv").string() + " at t = "), std::string::npos)
+  // the time series or the periodic summary is the first write to fail
+  EXPECT_NE(r.stderr_text.find("error: cannot write " + run.string()), std::string::npos) << r.stderr_text;
+  EXPECT_TRUE(r.stderr_text.find("No space left on device") != std::string::npos ||
+              r.stderr_text.find("(disk full or the folder not writable)") != std::string::npos)
       << r.stderr_text;
-  EXPECT_NE(r.stderr_text.find("No space left on device"), std::string::npos) << r.stderr_text;
   // the rows before the full disk are whole and readable; the file is not cut mid-row
   const long rows = wholeRows(run / "timeseries.csv");
   EXPECT_GT(rows, 10);
@@ -140,7 +142,7 @@ TEST(Faults, DiskFullStopsWithAClearErrorAndKeepsWholeRows) {
   // the summary does not claim the run completed (the one written at the start, or a stopped one)
   const auto s = summaryOf(run);
   EXPECT_NE(s["status"], "completed");
-  if (s["status"] == "stopped") EXPECT_NE(s["reason"].get<std::string>().find("No space left"), std::string::npos);
+  if (s["status"] == "stopped") EXPECT_NE(s["reason"].get<std::string>().find("cannot write"), std::string::npos);
 }
 
 TEST(Faults, UnwritableOutputFolderIsRefusedBeforeTheRun) {

@@ -87,6 +87,13 @@ class NcFile {
       s.dims.emplace_back(dim_name);
       s.lens.push_back(len);
     }
+    // a few bytes of header can declare a variable of billions of values: a database holds far
+    // fewer (1000 frequencies x 100 headings x 60 dofs is 6e6), so more is refused, not allocated
+    constexpr std::size_t kMaxValues = 100'000'000;
+    std::size_t n = 1;
+    for (std::size_t l : s.lens)
+      if (l != 0 && n > kMaxValues / l) fail("variable '" + name + "': more than 1e8 values, far more than a database holds");
+      else n *= l;
     return s;
   }
 

@@ -13,11 +13,18 @@ function(moonpool_fuzz name)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
+# the readers' sources, compiled once for the targets that share them
+add_library(fuzz_hydro_files OBJECT ${PROJECT_SOURCE_DIR}/hydro/wamit_reader.cpp ${PROJECT_SOURCE_DIR}/hydro/database.cpp)
+add_library(fuzz_mesh_files OBJECT ${PROJECT_SOURCE_DIR}/engine/mesh_io.cpp ${PROJECT_SOURCE_DIR}/engine/tri_mesh.cpp)
+target_include_directories(fuzz_hydro_files PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(fuzz_mesh_files PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fuzz_hydro_files PRIVATE Eigen3::Eigen)
+target_link_libraries(fuzz_mesh_files PRIVATE Eigen3::Eigen assimp::assimp)
+
 moonpool_fuzz(scene_tree SOURCES scenes/scene_tree.cpp scenes/reader.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen)
 moonpool_fuzz(scene_loader LIBS moonpool_scenes)
-moonpool_fuzz(wamit_reader SOURCES hydro/wamit_reader.cpp hydro/database.cpp LIBS Eigen3::Eigen)
-moonpool_fuzz(capytaine_reader SOURCES hydro/capytaine_reader.cpp hydro/wamit_reader.cpp hydro/database.cpp
-              LIBS Eigen3::Eigen PkgConfig::NETCDF)
-moonpool_fuzz(panel_mesh_reader SOURCES hydro/bem/mesh_formats.cpp hydro/bem/panel_mesh.cpp engine/mesh_io.cpp
-              engine/tri_mesh.cpp LIBS Eigen3::Eigen assimp::assimp)
-moonpool_fuzz(mesh_loader SOURCES engine/mesh_io.cpp engine/tri_mesh.cpp LIBS Eigen3::Eigen assimp::assimp)
+moonpool_fuzz(wamit_reader LIBS fuzz_hydro_files Eigen3::Eigen)
+moonpool_fuzz(capytaine_reader SOURCES hydro/capytaine_reader.cpp LIBS fuzz_hydro_files Eigen3::Eigen PkgConfig::NETCDF)
+moonpool_fuzz(panel_mesh_reader SOURCES hydro/bem/mesh_formats.cpp hydro/bem/panel_mesh.cpp
+              LIBS fuzz_mesh_files Eigen3::Eigen assimp::assimp)
+moonpool_fuzz(mesh_loader LIBS fuzz_mesh_files Eigen3::Eigen assimp::assimp)

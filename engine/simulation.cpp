@@ -112,7 +112,7 @@ void Simulation::finalize() {
   for (const auto& i : inspectors_) i->addChannels(channels_);
   for (const auto& i : inspectors_)
     if (const auto missing = i->bind(channels_); !missing.empty())
-      throw Error("no output channel '" + missing.front() + "' (asked for by a criterion)");
+      throw Error(missing.front());
   finalized_ = true;
 }
 
@@ -258,7 +258,14 @@ RunStatus Simulation::run(RunOutput* out, const ProgressFn& progress, const std:
     world_.applyWrenches(total_, added_mass_, couplings_);
     if (out)
       for (Event& e : takeEvents()) out->addEvent(std::move(e));
-    if (out && steps_ % out_every == 0) out->writeRow(time());
+    if (out && steps_ % out_every == 0) {
+      try {
+        out->writeRow(time());
+      } catch (const Error& e) {  // disk full: stop, keeping the rows written
+        halt(e.what());
+        break;
+      }
+    }
     if (steps_ >= n_steps) {
       status.state = "completed";
       break;
@@ -280,7 +287,12 @@ RunStatus Simulation::run(RunOutput* out, const ProgressFn& progress, const std:
       status.simulated_time = time();
       status.steps = steps_;
       status.wall_time = w;
-      out->writeSummary(status, summaryItems(out->events()));
+      try {
+        out->writeSummary(status, summaryItems(out->events()));
+      } catch (const Error& e) {  // disk full: stop; the final summary says why if it can
+        halt(e.what());
+        break;
+      }
     }
   }
   status.simulated_time = time();

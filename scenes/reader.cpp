@@ -3,11 +3,36 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <type_traits>
 
 #include "engine/error.hpp"
 
 namespace moonpool::scene {
 namespace {
+
+thread_local KeyLog* t_log = nullptr;
+thread_local int t_depth = 0;  // accessors running on this thread: only the outermost records
+
+struct Inner {
+  Inner() { ++t_depth; }
+  ~Inner() { --t_depth; }
+  Inner(const Inner&) = delete;
+  Inner& operator=(const Inner&) = delete;
+};
+
+std::string numberText(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string vec3Text(const Vec3& v) {
+  std::string out = "[";
+  out += numberText(v.x()) + ", " + numberText(v.y()) + ", " + numberText(v.z());
+  return out + "]";
+}
+
+std::string none() { return ""; }
 
 std::string kindName(Node::Kind k) {
   switch (k) {
@@ -21,7 +46,44 @@ std::string kindName(Node::Kind k) {
 
 }  // namespace
 
-Reader::Reader(const Node& node, std::string path) : node_(node), path_(std::move(path)) {
+KeyLog::KeyLog() : previous_(t_log) { t_log = this; }
+KeyLog::~KeyLog() { t_log = previous_; }
+
+void KeyLog::add(const std::string& pattern, const std::string& type, const std::string& def) {
+  Key& k = raw_[pattern];
+  k.types.insert(type);
+  k.defaults.insert(def);
+}
+
+std::map<std::string, KeyLog::Key> KeyLog::keys() const {
+  std::map<std::string, Key> out;
+  for (const auto& [raw, key] : raw_) {
+    std::string p = raw;
+    for (std::size_t at = p.find("<*>"); at != std::string::npos; at = p.find("<*>", at)) {
+      // the raw prefix up to this item, with the resolved part before it
+      const std::string raw_prefix = raw.substr(0, raw.size() - (p.size() - at)) + "<*>";
+      const bool named = raw_.count(raw_prefix + ".name") > 0;
+      p.replace(at, 3, named ? "<name>" : "<i>");
+    }
+    Key& k = out[p];
+    k.types.insert(key.types.begin(), key.types.end());
+    k.defaults.insert(key.defaults.begin(), key.defaults.end());
+  }
+  return out;
+}
+
+template <class Type, class Def>
+void Reader::note(const std::string& key, Type type, Def def) const {
+  if (!t_log || t_depth > 0) return;
+  const std::string pattern = pattern_.empty() ? key : pattern_ + "." + key;
+  if constexpr (std::is_invocable_v<Type>) t_log->add(pattern, type(), def());
+  else t_log->add(pattern, type, def());
+}
+
+Reader::Reader(const Node& node, std::string path) : Reader(node, path, path) {}
+
+Reader::Reader(const Node& node, std::string path, std::string pattern)
+    : node_(node), path_(std::move(path)), pattern_(std::move(pattern)) {
   if (node.kind != Node::Kind::Map && node.kind != Node::Kind::Null)
     throw Error(node.origin.str() + ": " + (path_.empty() ? "scene" : path_) + ": expected a mapping of keys, got " +
                 kindName(node.kind));
@@ -40,7 +102,10 @@ const Node* Reader::get(const std::string& key) {
   return n && n->kind != Node::Kind::Null ? n : nullptr;
 }
 
-const Node* Reader::node(const std::string& key) { return get(key); }
+const Node* Reader::node(const std::string& key) {
+  note(key, "any", none);
+  return get(key);
+}
 
 void Reader::fail(const std::string& key, const std::string& message) const {
   const Node* n = key.empty() ? &node_ : node_.find(key);
@@ -59,17 +124,23 @@ double Reader::toNumber(const Node& n, const std::string& key) const {
 }
 
 double Reader::number(const std::string& key, double def) {
+  note(key, "number", [&] { return numberText(def); });
+  const Inner inner;
   const Node* n = get(key);
   return n ? toNumber(*n, key) : def;
 }
 
 std::optional<double> Reader::optNumber(const std::string& key) {
+  note(key, "number", none);
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return std::nullopt;
   return toNumber(*n, key);
 }
 
 long Reader::integer(const std::string& key, long def) {
+  note(key, "integer", [&] { return std::to_string(def); });
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return def;
   const double v = toNumber(*n, key);
@@ -78,6 +149,8 @@ long Reader::integer(const std::string& key, long def) {
 }
 
 bool Reader::flag(const std::string& key, bool def) {
+  note(key, "true/false", [&] { return std::string(def ? "true" : "false"); });
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return def;
   if (n->kind == Node::Kind::Scalar) {
@@ -88,6 +161,8 @@ bool Reader::flag(const std::string& key, bool def) {
 }
 
 std::string Reader::text(const std::string& key, const std::string& def) {
+  note(key, "text", [&] { return def; });
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return def;
   if (n->kind != Node::Kind::Scalar) fail(key, "expected a text value, got " + kindName(n->kind));
@@ -95,6 +170,8 @@ std::string Reader::text(const std::string& key, const std::string& def) {
 }
 
 std::filesystem::path Reader::path(const std::string& key) {
+  note(key, "file path", none);
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return {};
   const std::filesystem::path p = text(key, "");
@@ -103,6 +180,12 @@ std::filesystem::path Reader::path(const std::string& key) {
 }
 
 std::string Reader::choice(const std::string& key, const std::vector<std::string>& choices, const std::string& def) {
+  note(key, [&] {
+    std::string t = "one of";
+    for (std::size_t i = 0; i < choices.size(); ++i) t += (i ? ", " : " ") + choices[i];
+    return t;
+  }, [&] { return def; });
+  const Inner inner;
   const std::string v = text(key, def);
   if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
   std::string list;
@@ -112,6 +195,8 @@ std::string Reader::choice(const std::string& key, const std::vector<std::string
 }
 
 std::vector<double> Reader::numbers(const std::string& key) {
+  note(key, "list of numbers", none);
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return {};
   if (n->kind != Node::Kind::Sequence) fail(key, "expected a list of numbers, got " + kindName(n->kind));
@@ -121,6 +206,8 @@ std::vector<double> Reader::numbers(const std::string& key) {
 }
 
 std::vector<std::vector<double>> Reader::rows(const std::string& key, std::size_t columns) {
+  note(key, [&] { return "rows of " + std::to_string(columns) + " numbers"; }, none);
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return {};
   const std::string shape = "a list of [" + std::to_string(columns) + " numbers] rows";
@@ -137,6 +224,8 @@ std::vector<std::vector<double>> Reader::rows(const std::string& key, std::size_
 }
 
 std::vector<std::string> Reader::texts(const std::string& key) {
+  note(key, "list of names", none);
+  const Inner inner;
   const Node* n = get(key);
   if (!n) return {};
   if (n->kind == Node::Kind::Scalar) return {n->scalar};
@@ -150,15 +239,24 @@ std::vector<std::string> Reader::texts(const std::string& key) {
 }
 
 std::optional<Vec3> Reader::optVec3(const std::string& key) {
+  note(key, "[x, y, z]", none);
+  const Inner inner;
   if (!get(key)) return std::nullopt;
   const std::vector<double> v = numbers(key);
   if (v.size() != 3) fail(key, "expected a list of 3 numbers [x, y, z], got " + std::to_string(v.size()));
   return Vec3(v[0], v[1], v[2]);
 }
 
-Vec3 Reader::vec3(const std::string& key, const Vec3& def) { return optVec3(key).value_or(def); }
+Vec3 Reader::vec3(const std::string& key, const Vec3& def) {
+  note(key, "[x, y, z]", [&] { return vec3Text(def); });
+  const Inner inner;
+  return optVec3(key).value_or(def);
+}
 
 std::optional<double> Reader::quantity(const std::string& key_si, const std::string& key_alt, double factor) {
+  note(key_si, "number", none);
+  note(key_alt, "number", none);
+  const Inner inner;
   const auto a = optNumber(key_si);
   const auto b = optNumber(key_alt);
   if (a && b) fail(key_alt, "give " + key_si + " or " + key_alt + ", not both");
@@ -167,6 +265,9 @@ std::optional<double> Reader::quantity(const std::string& key_si, const std::str
 }
 
 std::optional<Vec3> Reader::quantity3(const std::string& key_si, const std::string& key_alt, double factor) {
+  note(key_si, "[x, y, z]", none);
+  note(key_alt, "[x, y, z]", none);
+  const Inner inner;
   const auto a = optVec3(key_si);
   const auto b = optVec3(key_alt);
   if (a && b) fail(key_alt, "give " + key_si + " or " + key_alt + ", not both");
@@ -175,12 +276,14 @@ std::optional<Vec3> Reader::quantity3(const std::string& key_si, const std::stri
 }
 
 Reader Reader::map(const std::string& key) {
+  note(key, "mapping", none);
   static const Node kEmpty{};
   const Node* n = get(key);
-  return Reader(n ? *n : kEmpty, keyPath(key));
+  return Reader(n ? *n : kEmpty, keyPath(key), pattern_.empty() ? key : pattern_ + "." + key);
 }
 
 std::vector<Reader> Reader::maps(const std::string& key) {
+  note(key, "list of mappings", none);
   const Node* n = get(key);
   if (!n) return {};
   if (n->kind != Node::Kind::Sequence) fail(key, "expected a list, got " + kindName(n->kind));
@@ -190,7 +293,7 @@ std::vector<Reader> Reader::maps(const std::string& key) {
     // items are named in key paths by their name, as --set addresses them
     const Node* name = item.kind == Node::Kind::Map ? item.find("name") : nullptr;
     const std::string label = name && name->kind == Node::Kind::Scalar ? name->scalar : std::to_string(i);
-    out.emplace_back(item, keyPath(key) + "." + label);
+    out.push_back(Reader(item, keyPath(key) + "." + label, (pattern_.empty() ? key : pattern_ + "." + key) + ".<*>"));
   }
   return out;
 }

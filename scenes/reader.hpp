@@ -5,7 +5,9 @@
 // also the path `--set` takes.
 
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,29 @@
 #include "scenes/scene_tree.hpp"
 
 namespace moonpool::scene {
+
+// What the readers ask for, recorded while a KeyLog is open on the thread (the scene key
+// reference in docs/ is made from it): every key by its path with list items generalised
+// (`bodies.<name>.mass_t`), the types it was asked as and its defaults. Closed, readers record
+// nothing.
+class KeyLog {
+ public:
+  struct Key {
+    std::set<std::string> types, defaults;  // a default "" stands for none
+  };
+  KeyLog();   // readers on this thread record here until it is destroyed
+  ~KeyLog();
+  KeyLog(const KeyLog&) = delete;
+  KeyLog& operator=(const KeyLog&) = delete;
+
+  // an item of a list is `<name>` when its items take a name:, else `<i>` (its index)
+  std::map<std::string, Key> keys() const;
+  void add(const std::string& pattern, const std::string& type, const std::string& def);
+
+ private:
+  std::map<std::string, Key> raw_;  // items as `<*>`
+  KeyLog* previous_;
+};
 
 class Reader {
  public:
@@ -63,11 +88,17 @@ class Reader {
   void finish() const;
 
  private:
+  Reader(const Node& node, std::string path, std::string pattern);
   const Node* get(const std::string& key);
   double toNumber(const Node& n, const std::string& key) const;
+  // into the open KeyLog, if any, when not called from another accessor; type (a text, or a
+  // function giving it) and def() are made only then
+  template <class Type, class Def>
+  void note(const std::string& key, Type type, Def def) const;
 
   const Node& node_;
   std::string path_;
+  std::string pattern_;  // path_ with list items as `<*>`
   std::vector<std::string> known_;
 };
 

@@ -13,6 +13,7 @@
 #include "cli/run.hpp"
 #include "engine/error.hpp"
 #include "scenes/catalog.hpp"
+#include "scenes/reference.hpp"
 
 int main(int argc, char** argv) {
   using namespace moonpool;
@@ -78,6 +79,9 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "run the benchmark scenes and kernels and print figures");
   bench_cmd->add_option("--database", bench_db,
                         "a WAMIT set for the radiation benchmark (default: ../shared's sphere when present)");
+  bool docs_check = false;
+  auto* docs_cmd = app.add_subcommand("docs", "write the generated reference pages of docs/ (scene keys, summary.json fields)");
+  docs_cmd->add_flag("--check", docs_check, "write nothing: report what is undocumented or out of date");
   app.add_subcommand("test", "build and run the test suite (handled by the ./moonpool script)");
 
   CLI11_PARSE(app, argc, argv);
@@ -115,6 +119,12 @@ int main(int argc, char** argv) {
           std::filesystem::path(MOONPOOL_SOURCE_DIR) / "../shared/data/wamit/sphere_r5_depth50/sphere.out";
       if (bench_db.empty() && std::filesystem::exists(fallback)) bench_db = fallback.string();
       return cli::bench(bench_db);
+    }
+    if (*docs_cmd) {
+      const auto problems = scene::writeReferences(std::filesystem::path(MOONPOOL_SOURCE_DIR) / "docs", docs_check);
+      for (const std::string& p : problems) std::fprintf(stderr, "docs: %s\n", p.c_str());
+      if (!docs_check) std::printf("wrote docs/scene-keys.md and docs/outputs.md\n");
+      return problems.empty() ? 0 : 1;
     }
     std::fprintf(stderr, "moonpool test: run it through the ./moonpool script at the repository root\n");
     return 1;

@@ -8,6 +8,7 @@ add_library(moonpool_scenes
   mooring.cpp
   operations.cpp
   positioning.cpp
+  reference.cpp
   scene_tree.cpp
   wind.cpp)
 target_link_libraries(moonpool_scenes PUBLIC moonpool_engine moonpool_hydro moonpool_crane moonpool_station moonpool_render PRIVATE PkgConfig::YAMLCPP)

@@ -38,6 +38,7 @@ bodies:
     mass_t: 2
     shapes: [{type: box, size: [1, 1, 1]}]
   - name: drum
+    mass: 500
     shapes: [{type: cylinder, radius: 0.5, length: 1}]
 )";
 

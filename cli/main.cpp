@@ -14,6 +14,7 @@
 #include "cli/weather.hpp"
 #include "engine/error.hpp"
 #include "scenes/catalog.hpp"
+#include "scenes/reference.hpp"
 
 int main(int argc, char** argv) {
   using namespace moonpool;
@@ -92,6 +93,9 @@ int main(int argc, char** argv) {
   auto* weather_heading_opt =
       weather_cmd->add_option("--heading-deg", weather_heading, "vessel heading, clockwise from north [deg]");
   weather_cmd->add_option("--out", weather_out, "results folder (default runs/weather-<record>-<timestamp>/)");
+  bool docs_check = false;
+  auto* docs_cmd = app.add_subcommand("docs", "write the generated reference pages of docs/ (scene keys, summary.json fields)");
+  docs_cmd->add_flag("--check", docs_check, "write nothing: report what is undocumented or out of date");
   app.add_subcommand("test", "build and run the test suite (handled by the ./moonpool script)");
 
   CLI11_PARSE(app, argc, argv);
@@ -135,6 +139,12 @@ int main(int argc, char** argv) {
           std::filesystem::path(MOONPOOL_SOURCE_DIR) / "../shared/data/wamit/sphere_r5_depth50/sphere.out";
       if (bench_db.empty() && std::filesystem::exists(fallback)) bench_db = fallback.string();
       return cli::bench(bench_db);
+    }
+    if (*docs_cmd) {
+      const auto problems = scene::writeReferences(std::filesystem::path(MOONPOOL_SOURCE_DIR) / "docs", docs_check);
+      for (const std::string& p : problems) std::fprintf(stderr, "docs: %s\n", p.c_str());
+      if (!docs_check) std::printf("wrote docs/scene-keys.md and docs/outputs.md\n");
+      return problems.empty() ? 0 : 1;
     }
     std::fprintf(stderr, "moonpool test: run it through the ./moonpool script at the repository root\n");
     return 1;

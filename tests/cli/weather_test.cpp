@@ -16,8 +16,18 @@ using moonpool::render::runProgram;
 
 namespace {
 
+fs::path tempDir() { return fs::temp_directory_path() / ("moonpool_cli_weather_" + std::to_string(getpid())); }
+
+// the test's files go when the test program ends
+const struct RemoveAtExit {
+  ~RemoveAtExit() {
+    std::error_code ec;
+    fs::remove_all(tempDir(), ec);
+  }
+} kRemoveAtExit;
+
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("moonpool_cli_weather_" + std::to_string(getpid()) + "_" + name);
+  const fs::path d = tempDir() / name;
   fs::remove_all(d);
   return d;
 }

@@ -19,10 +19,21 @@ using namespace moonpool::study;
 
 namespace {
 
+namespace fs = std::filesystem;
+
+fs::path tempDir() { return fs::temp_directory_path() / ("moonpool_operability_def_" + std::to_string(getpid())); }
+
+// the test's files go when the test program ends
+const struct RemoveAtExit {
+  ~RemoveAtExit() {
+    std::error_code ec;
+    fs::remove_all(tempDir(), ec);
+  }
+} kRemoveAtExit;
+
 // the block read from a file, so that every node has its line and column
 OperabilityDef read(const std::string& yaml) {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("moonpool_operability_def_" + std::to_string(getpid())) / "study.yaml";
+  const std::filesystem::path file = tempDir() / "study.yaml";
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file) << yaml;
   const scene::Node root = scene::loadTree(file);

@@ -16,8 +16,18 @@ using namespace moonpool::study;
 
 namespace {
 
+fs::path tempDir() { return fs::temp_directory_path() / ("moonpool_optable_test_" + std::to_string(getpid())); }
+
+// the test's files go when the test program ends
+const struct RemoveAtExit {
+  ~RemoveAtExit() {
+    std::error_code ec;
+    fs::remove_all(tempDir(), ec);
+  }
+} kRemoveAtExit;
+
 fs::path writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("moonpool_optable_test_" + std::to_string(getpid()));
+  const fs::path dir = tempDir();
   fs::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <unistd.h>
 #include <algorithm>
+#include <array>
 
 #include "cli/progress.hpp"
 #include "engine/error.hpp"
@@ -37,6 +38,53 @@ std::filesystem::path defaultOutDir(const std::string& scene_name) {
 }
 
 // dt: the internal step the simulation runs at [s]
+// the sea state as the report's first screen states it: summary section "sea_state"
+std::vector<SummaryItem> seaStateItems(const scene::SceneDef& def) {
+  std::vector<SummaryItem> items;
+  const auto num = [&](const std::string& subject, const std::string& key, double v) {
+    items.push_back({"sea_state", subject, key, v, {}});
+  };
+  const auto text = [&](const std::string& subject, const std::string& key, const std::string& v) {
+    items.push_back({"sea_state", subject, key, 0.0, v});
+  };
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  if (def.ocean) {
+    const auto& systems = def.ocean->sea.systems;
+    for (std::size_t i = 0; i < systems.size(); ++i) {
+      const hydro::WaveSystemDef& w = systems[i];
+      const std::string subject = i == 0 ? "waves" : i == 1 ? "swell" : "waves_" + std::to_string(i + 1);
+      switch (w.kind) {
+        case hydro::WaveKind::regular:
+          text(subject, "type", "regular");
+          num(subject, "height_m", w.height);
+          num(subject, "period_s", w.period);
+          break;
+        case hydro::WaveKind::jonswap:
+        case hydro::WaveKind::pierson_moskowitz:
+          text(subject, "type", w.kind == hydro::WaveKind::jonswap ? "jonswap" : "pierson_moskowitz");
+          num(subject, "hs_m", w.hs);
+          num(subject, "tp_s", w.tp);
+          break;
+        case hydro::WaveKind::table:
+          text(subject, "type", "table");
+          break;
+      }
+      num(subject, "heading_deg", w.heading * kDeg);
+    }
+    if (systems.empty()) text("waves", "type", "still water");
+    if (def.ocean->current && def.ocean->current->speed > 0.0) {
+      num("current", "speed_m_s", def.ocean->current->speed);
+      num("current", "heading_deg", def.ocean->current->direction * kDeg);
+    }
+    if (!def.ocean->water.deep()) num("water", "depth_m", def.ocean->water.depth);
+  }
+  if (def.wind && def.wind->speed > 0.0) {
+    num("wind", "speed_m_s", def.wind->speed);
+    num("wind", "heading_deg", def.wind->direction * kDeg);
+  }
+  return items;
+}
+
 RunInfo runInfo(const scene::SceneDef& def, double dt) {
   return RunInfo{def.name, def.file.string(), def.sha256, def.seed, dt, def.simulation.duration,
                  def.simulation.output_interval};
@@ -45,8 +93,18 @@ RunInfo runInfo(const scene::SceneDef& def, double dt) {
 // Frames for the video and the replay record: poses, overlay text, contacts, stills.
 class FrameMaker {
  public:
-  FrameMaker(const Simulation& sim, const RunOutput& out, const render::VideoDef& def)
+  FrameMaker(const Simulation& sim, const RunOutput& out, const render::VideoDef& def,
+             const std::vector<render::CraneLook>& cranes)
       : sim_(sim), out_(out), def_(def) {
+    // each crane's slew and luff channels, for drawing it where its kinematics put it
+    for (const render::CraneLook& c : cranes) {
+      std::array<const Channel*, 2> angles{nullptr, nullptr};
+      for (const Channel& ch : sim.channels().all()) {
+        if (ch.name == c.name + ".slew") angles[0] = &ch;
+        if (ch.name == c.name + ".luff") angles[1] = &ch;
+      }
+      crane_angles_.push_back(angles);
+    }
     for (const std::string& name : def.overlay) {
       const Channel* found = nullptr;
       std::vector<std::string> names;
@@ -76,6 +134,9 @@ class FrameMaker {
     for (const Event& e : out_.events())
       if (e.t > t - 2.0 && e.t <= t) f.labels.push_back("> " + e.type + " " + e.subject);
     f.lines = sim_.lines();
+    for (const auto& angles : crane_angles_)
+      if (angles[0] && angles[1]) f.cranes.push_back({angles[0]->read(), angles[1]->read()});
+    if (f.cranes.size() != crane_angles_.size()) f.cranes.clear();  // one per crane of the look, or none
     for (const ContactReport& r : sim_.world().contacts())
       if (r.normal_force > 0.0) f.contacts.emplace_back(r.p_W, r.normal_force);
     // stills at the first frame at or after each asked time, and at the first contact
@@ -90,6 +151,7 @@ class FrameMaker {
   const RunOutput& out_;
   const render::VideoDef& def_;
   std::vector<const Channel*> overlay_;
+  std::vector<std::array<const Channel*, 2>> crane_angles_;  // slew, luff per crane of the look
   double last_t_ = -1e300;
   bool contact_seen_ = false;
 };
@@ -104,12 +166,14 @@ int runScene(const RunRequest& req) {
   sim->finalize();
   const auto dir = req.out.value_or(defaultOutDir(def.name));
   RunOutput out(dir, runInfo(def, sim->settings().dt), sim->channels().all());
+  out.describeScene(def.description, seaStateItems(def));
 
   std::unique_ptr<render::RunVideo> video;
   std::unique_ptr<FrameMaker> frames;
   if (def.video.enabled) {
-    frames = std::make_unique<FrameMaker>(*sim, out, def.video);
-    video = std::make_unique<render::RunVideo>(def.video, scene::runLook(def), sim->settings().dt, dir, true);
+    render::RunLook look = scene::runLook(def);
+    frames = std::make_unique<FrameMaker>(*sim, out, def.video, look.cranes);
+    video = std::make_unique<render::RunVideo>(def.video, std::move(look), sim->settings().dt, dir, true);
     // what `moonpool render` needs to draw the recorded frames again
     nlohmann::ordered_json replay = {{"scene_file", std::filesystem::absolute(file).string()},
                                      {"overrides", req.overrides},

@@ -80,10 +80,16 @@ nlohmann::ordered_json number(double v) {
 
 }  // namespace
 
+void RunOutput::describeScene(std::string description, std::vector<SummaryItem> items) {
+  description_ = std::move(description);
+  scene_items_ = std::move(items);
+}
+
 void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryItem>& items) {
   using nlohmann::ordered_json;
   ordered_json j;
   j["scene"] = {{"name", info_.scene_name}, {"file", info_.scene_file}, {"sha256", info_.scene_sha256}};
+  if (!description_.empty()) j["scene"]["description"] = description_;
   j["seed"] = info_.seed;
   j["dt"] = info_.dt;
   j["duration"] = info_.duration;
@@ -109,9 +115,12 @@ void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryI
     ev.push_back(std::move(o));
   }
   j["events"] = std::move(ev);
-  for (const SummaryItem& it : items) {
-    ordered_json& slot = j[it.section][it.subject][it.key];
-    slot = it.text.empty() ? number(it.value) : ordered_json(it.text);
+  const std::vector<SummaryItem>* lists[] = {&scene_items_, &items};
+  for (const std::vector<SummaryItem>* list : lists) {
+    for (const SummaryItem& it : *list) {
+      ordered_json& slot = j[it.section][it.subject][it.key];
+      slot = it.text.empty() ? number(it.value) : ordered_json(it.text);
+    }
   }
   const double rtf = status.wall_time > 0.0 ? status.simulated_time / status.wall_time : 0.0;
   j["performance"] = {{"wall_time_s", status.wall_time},

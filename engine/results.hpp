@@ -57,12 +57,17 @@ class RunOutput {
   void addEvent(Event e) { events_.push_back(std::move(e)); }
   const std::vector<Event>& events() const { return events_; }
   const std::vector<ChannelStats>& stats() const { return stats_; }
+  // what the scene states, in every summary from now on: its one-line description (as
+  // scene.description) and figures such as the sea state (section "sea_state")
+  void describeScene(std::string description, std::vector<SummaryItem> items);
   // write summary.json atomically, with the models' figures
   void writeSummary(const RunStatus& status, const std::vector<SummaryItem>& items = {});
 
  private:
   std::filesystem::path dir_;
   RunInfo info_;
+  std::string description_;
+  std::vector<SummaryItem> scene_items_;
   const std::vector<Channel>& channels_;
   std::vector<ChannelStats> stats_;
   std::vector<Event> events_;

@@ -11,9 +11,11 @@ add_library(moonpool_render
   plots.cpp
   renderer.cpp
   report.cpp
+  report_overview.cpp
   shaders.cpp
   text.cpp
   run_video.cpp
+  shapes.cpp
   video_writer.cpp)
 target_link_libraries(moonpool_render PUBLIC moonpool_engine moonpool_hydro PRIVATE nlohmann_json::nlohmann_json PkgConfig::OSMESA PkgConfig::EGL PkgConfig::FREETYPE PkgConfig::PNG)
 moonpool_warnings(moonpool_render)

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "render/report_overview.hpp"
+
 namespace moonpool::render {
 
 namespace {
@@ -56,18 +58,6 @@ std::string relativeUrl(const fs::path& file, const fs::path& run_dir) {
   return urlPath((rel.empty() ? file.filename() : rel).generic_string());
 }
 
-// whether a criterion is met: a boolean itself, or a boolean field of the usual names
-// (1 met, 0 not met, -1 unknown)
-int criterionMet(const Json& c) {
-  if (c.is_boolean()) return c.get<bool>() ? 1 : 0;
-  if (c.is_object()) {
-    for (const char* key : {"met", "passed", "pass", "ok", "satisfied"}) {
-      if (c.contains(key) && c[key].is_boolean()) return c[key].get<bool>() ? 1 : 0;
-    }
-  }
-  return -1;
-}
-
 std::string criterionDetail(const Json& c) {
   if (!c.is_object()) return c.is_boolean() ? std::string() : valueText(c);
   std::string detail;
@@ -86,7 +76,7 @@ void writeCriteria(std::ostringstream& h, const Json& criteria) {
   };
   std::vector<Row> rows;
   if (criteria.is_object()) {
-    for (const auto& [name, c] : criteria.items()) rows.push_back({name, criterionMet(c), criterionDetail(c)});
+    for (const auto& [name, c] : criteria.items()) rows.push_back({name, criterionVerdict(c), criterionDetail(c)});
   } else if (criteria.is_array()) {
     for (std::size_t i = 0; i < criteria.size(); ++i) {
       const Json& c = criteria[i];
@@ -99,26 +89,18 @@ void writeCriteria(std::ostringstream& h, const Json& criteria) {
           }
         }
       }
-      rows.push_back({name, criterionMet(c), criterionDetail(c)});
+      rows.push_back({name, criterionVerdict(c), criterionDetail(c)});
     }
   }
-  const long met = std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.met == 1; });
-  const long unknown = std::count_if(rows.begin(), rows.end(), [](const Row& r) { return r.met < 0; });
-  h << "<section id=\"criteria\"><h2>Criteria</h2>\n";
+  h << "<section id=\"criteria\"><h2>Criteria in detail</h2>\n";
   if (rows.empty()) {
     h << "<p>" << escapeHtml(valueText(criteria)) << "</p></section>\n";
     return;
   }
-  if (met == static_cast<long>(rows.size())) {
-    h << "<p class=\"verdict met\">All " << rows.size() << " criteria met.</p>\n";
-  } else {
-    h << "<p class=\"verdict not-met\">Criteria met: " << met << " of " << rows.size()
-      << (unknown ? " (" + std::to_string(unknown) + " without a verdict)" : std::string()) << ".</p>\n";
-  }
-  h << "<table class=\"criteria\"><thead><tr><th>criterion</th><th>verdict</th><th>detail</th></tr></thead><tbody>\n";
+  h << "<table class=\"criteria detail\"><thead><tr><th>criterion</th><th>verdict</th><th>detail</th></tr></thead><tbody>\n";
   for (const Row& r : rows) {
     const char* cls = r.met == 1 ? "met" : r.met == 0 ? "not-met" : "unknown";
-    const char* word = r.met == 1 ? "met" : r.met == 0 ? "not met" : "?";
+    const char* word = r.met == 1 ? "met" : r.met == 0 ? "not met" : "no verdict";
     h << "<tr><td>" << escapeHtml(r.name) << "</td><td class=\"" << cls << "\">" << word << "</td><td>"
       << escapeHtml(r.detail) << "</td></tr>\n";
   }
@@ -246,6 +228,13 @@ figcaption { color: #555; font-size: 0.9em; }
 .stills figure { flex: 1 1 400px; }
 pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; }
 .note { color: #a65e00; }
+#overview { border: 1px solid #ccc; border-radius: 0.4em; padding: 0.6em 1.2em; background: #fbfbfb; }
+#overview h1 { font-size: 1.5em; margin: 0.2em 0; }
+.run-line, #sea-state { margin: 0.3em 0; }
+#verdict { font-size: 1.25em; padding: 0.3em 0.6em; border-radius: 0.3em; display: inline-block; margin: 0.4em 0; }
+#verdict.met { background: #e8f5e9; }
+#verdict.not-met { background: #ffebee; }
+#key-events { margin: 0.4em 0; padding-left: 1.2em; }
 </style>
 )";
 
@@ -282,63 +271,17 @@ fs::path writeReportHtml(const fs::path& run_dir, const std::vector<PlotFile>& p
   if (!summary.is_object()) throw ReportError(summary_path.string() + ": expected a JSON object");
   const Json scene = summary.contains("scene") && summary["scene"].is_object() ? summary["scene"] : Json::object();
   const std::string scene_name = scene.contains("name") ? valueText(scene["name"]) : std::string("(unnamed scene)");
-  const std::string status = summary.contains("status") ? valueText(summary["status"]) : std::string("unknown");
-  const std::string reason = summary.contains("reason") ? valueText(summary["reason"]) : std::string();
 
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<title>Moonpool run: " << escapeHtml(scene_name) << "</title>\n"
     << kCheckScript << kStyle << "</head>\n<body>\n";
-  h << "<header><h1>Moonpool run: " << escapeHtml(scene_name) << "</h1>\n"
-    << "<p>Status: <span class=\"status " << escapeHtml(status) << "\">" << escapeHtml(status) << "</span>";
-  if (!reason.empty()) h << " &mdash; <span class=\"reason\">" << escapeHtml(reason) << "</span>";
-  h << "</p></header>\n";
-
-  // the run: the known scalar keys with units, then any other scalar key as it is
-  h << "<section id=\"summary\"><h2>Summary</h2>\n<table class=\"summary\"><tbody>\n";
-  const auto row = [&h](const std::string& label, const Json& v) {
-    h << "<tr><th>" << escapeHtml(label) << "</th>" << cell(v) << "</tr>\n";
-  };
-  for (const char* key : {"name", "file", "sha256"}) {
-    if (scene.contains(key)) row(std::string("scene ") + key, scene[key]);
-  }
-  const std::vector<std::pair<std::string, std::string>> known = {
-      {"seed", "seed"},           {"dt", "time step dt [s]"},          {"duration", "duration [s]"},
-      {"output_interval", "output interval [s]"}, {"simulated_time", "simulated time [s]"}, {"steps", "steps"},
-      {"status", "status"},       {"reason", "reason"}};
-  for (const auto& [key, label] : known) {
-    if (summary.contains(key)) row(label, summary[key]);
-  }
-  const auto isKnown = [&known](const std::string& key) {
-    return key == "scene" || key == "channels" || key == "events" || key == "performance" || key == "criteria" ||
-           std::any_of(known.begin(), known.end(), [&key](const auto& k) { return k.first == key; });
-  };
-  for (const auto& [key, v] : summary.items()) {
-    if (!isKnown(key) && !v.is_object() && !v.is_array()) row(key, v);
-  }
-  if (summary.contains("performance") && summary["performance"].is_object()) {
-    for (const auto& [key, v] : summary["performance"].items()) row(key, v);
-  }
-  h << "</tbody></table></section>\n";
-
+  // the first screen, then the detail: criteria, stills, plots, events, sections, run, statistics, video
+  writeOverview(h, summary);
+  h << "<main>\n";
   if (summary.contains("criteria")) writeCriteria(h, summary["criteria"]);
-  for (const auto& [key, v] : summary.items()) {
-    if (!isKnown(key) && (v.is_object() || v.is_array())) writeSection(h, key, v);
-  }
-  writeEvents(h, summary);
-  writeStatistics(h, summary);
 
-  h << "<section id=\"plots\"><h2>Plots</h2>\n";
-  if (!plot_error.empty()) h << "<p class=\"note\">No plots: " << escapeHtml(plot_error) << "</p>\n";
-  if (plots.empty() && plot_error.empty()) h << "<p>Nothing to plot.</p>\n";
-  for (const PlotFile& p : plots) {
-    h << "<figure class=\"plot\"><img src=\"" << escapeHtml(relativeUrl(p.path, run_dir)) << "\" alt=\""
-      << escapeHtml(p.title) << "\"><figcaption>" << escapeHtml(p.title) << "</figcaption></figure>\n";
-  }
-  h << "</section>\n";
-
-  // stills and video as the renderer left them
   std::vector<fs::path> stills;
   std::error_code ec;
   for (fs::directory_iterator it(run_dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -356,10 +299,53 @@ fs::path writeReportHtml(const fs::path& run_dir, const std::vector<PlotFile>& p
     }
     h << "</div></section>\n";
   }
+
+  h << "<section id=\"plots\"><h2>Plots</h2>\n";
+  if (!plot_error.empty()) h << "<p class=\"note\">No plots: " << escapeHtml(plot_error) << "</p>\n";
+  if (plots.empty() && plot_error.empty()) h << "<p>Nothing to plot.</p>\n";
+  for (const PlotFile& p : plots) {
+    h << "<figure class=\"plot\"><img src=\"" << escapeHtml(relativeUrl(p.path, run_dir)) << "\" alt=\""
+      << escapeHtml(p.title) << "\"><figcaption>" << escapeHtml(p.title) << "</figcaption></figure>\n";
+  }
+  h << "</section>\n";
+
+  writeEvents(h, summary);
+  const std::vector<std::pair<std::string, std::string>> known = {
+      {"seed", "seed"},           {"dt", "time step dt [s]"},          {"duration", "duration [s]"},
+      {"output_interval", "output interval [s]"}, {"simulated_time", "simulated time [s]"}, {"steps", "steps"},
+      {"status", "status"},       {"reason", "reason"}};
+  const auto isKnown = [&known](const std::string& key) {
+    return key == "scene" || key == "channels" || key == "events" || key == "performance" || key == "criteria" ||
+           std::any_of(known.begin(), known.end(), [&key](const auto& k) { return k.first == key; });
+  };
+  for (const auto& [key, v] : summary.items()) {
+    if (!isKnown(key) && (v.is_object() || v.is_array())) writeSection(h, key, v);
+  }
+
+  // the run: the known scalar keys with units, then any other scalar key as it is
+  h << "<section id=\"summary\"><h2>Run</h2>\n<table class=\"summary\"><tbody>\n";
+  const auto row = [&h](const std::string& label, const std::string& key, const Json& v) {
+    h << "<tr data-key=\"" << escapeHtml(key) << "\"><th>" << escapeHtml(label) << "</th>" << cell(v) << "</tr>\n";
+  };
+  for (const char* key : {"name", "description", "file", "sha256"}) {
+    if (scene.contains(key)) row(std::string("scene ") + key, std::string("scene.") + key, scene[key]);
+  }
+  for (const auto& [key, label] : known) {
+    if (summary.contains(key)) row(label, key, summary[key]);
+  }
+  for (const auto& [key, v] : summary.items()) {
+    if (!isKnown(key) && !v.is_object() && !v.is_array()) row(key, key, v);
+  }
+  if (summary.contains("performance") && summary["performance"].is_object()) {
+    for (const auto& [key, v] : summary["performance"].items()) row(key, "performance." + key, v);
+  }
+  h << "</tbody></table></section>\n";
+  writeStatistics(h, summary);
+
   if (fs::is_regular_file(run_dir / "video.mp4")) {
     h << "<section id=\"video\"><h2>Video</h2>\n<video controls src=\"video.mp4\"></video></section>\n";
   }
-  h << "<footer><p>Written by Moonpool from " << escapeHtml(summary_path.filename().string())
+  h << "</main>\n<footer><p>Written by Moonpool from " << escapeHtml(summary_path.filename().string())
     << " and timeseries.csv.</p></footer>\n</body>\n</html>\n";
 
   const fs::path path = run_dir / "report.html";

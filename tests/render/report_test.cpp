@@ -4,9 +4,13 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
@@ -62,28 +66,46 @@ fs::path writeRun(const std::string& name) {
            std::to_string(1e5 + 1e3 * t) + "\n";
   }
   writeText(dir / "timeseries.csv", csv);
+  // the engine's summary format: criteria verdicts as "yes"/"no", the sea state, a lift-off,
+  // two re-contacts and a slack line
   writeText(dir / "summary.json", R"({
-  "scene": {"name": "deck <&> \"lift\"", "file": "scenes/deck.yaml", "sha256": "abc123"},
+  "scene": {"name": "deck <&> \"lift\"", "file": "scenes/deck.yaml", "sha256": "abc123",
+            "description": "box lifted off a deck <quickly>"},
   "seed": 7,
   "dt": 0.005,
   "duration": 10.0,
+  "output_interval": 0.05,
   "status": "stopped",
   "reason": "wire <main_wire> went slack",
   "simulated_time": 10.0,
+  "steps": 2000,
   "channels": {
     "probe.elevation": {"unit": "m", "min": -1.0, "t_min": 3.75, "max": 1.0, "t_max": 1.25, "mean": 0.0,
-                        "std": 0.7071, "samples": 201},
+                        "std": 0.7071, "range": 2.0, "samples": 201},
     "main_wire.tension": {"unit": "N", "min": 100000.0, "t_min": 0.0, "max": 110000.0, "t_max": 10.0,
-                          "mean": null, "std": 2900.0, "samples": 201}
+                          "mean": null, "std": 2900.0, "range": 10000.0, "samples": 201},
+    "clearance.box.deck": {"unit": "m", "min": 0.2, "t_min": 6.5, "max": 3.0, "t_max": 9.0, "mean": 1.1,
+                           "std": 0.9, "range": 2.8, "samples": 201}
   },
   "events": [
-    {"t": 2.5, "type": "contact_start", "subject": "box", "detail": "<script>alert(1)</script> & more",
-     "peak_force_N": 12345.5},
-    {"t": 9.0, "type": "slack", "subject": "main_wire", "detail": "tension below 1 kN"}
+    {"t": 0.0, "type": "contact_start", "subject": "box.deck", "detail": "resting"},
+    {"t": 0.5, "type": "contact_start", "subject": "box.deck", "detail": "settling, before the lift-off"},
+    {"t": 1.5, "type": "lift_off", "subject": "box.deck", "detail": "box.deck lift-off"},
+    {"t": 2.5, "type": "contact_start", "subject": "box.deck", "detail": "<script>alert(1)</script> & more",
+     "relative_normal_velocity_m_per_s": 0.4},
+    {"t": 2.75, "type": "contact_end", "subject": "box.deck", "detail": "", "peak_force_N": 12345.5},
+    {"t": 4.25, "type": "contact_start", "subject": "box.deck", "detail": "again"},
+    {"t": 9.0, "type": "slack", "subject": "main_wire", "detail": "tension below 1 kN", "tension_before_N": 900.0}
   ],
+  "sea_state": {"waves": {"type": "jonswap", "hs_m": 1.5, "tp_s": 8.0, "heading_deg": 90.0},
+                "current": {"speed_m_s": 0.5, "heading_deg": 45.0}},
   "splash_zone": {"box": {"max_slamming_force_N": 1234.5, "max_buoyancy_rate_N_per_s": 99.0}},
-  "criteria": {"max_tension": {"met": true, "limit_N": 200000.0},
-               "min_clearance": {"met": false, "limit_m": 0.5, "value_m": 0.2}},
+  "criteria": {"max_tension": {"met": "yes", "worst_value": 110000.0, "t_worst": 10.0, "limit": 200000.0,
+                               "kind": "max_channel", "target": "main_wire.tension"},
+               "min_clearance": {"met": "no", "worst_value": 0.2, "t_worst": 6.5, "limit": 0.5,
+                                 "kind": "min_clearance", "target": "clearance.box.deck"},
+               "no_recontact": {"met": "no", "worst_value": 2, "t_worst": 2.5, "limit": 0,
+                                "kind": "no_event", "target": "contact_start"}},
   "performance": {"wall_time_s": 1.5, "real_time_factor": 6.6, "peak_memory_MiB": 40.0}
 })");
   Image still(64, 48);
@@ -111,9 +133,20 @@ TEST(Report, HtmlHasTablesReferencesAndEscapedText) {
   EXPECT_NE(html.find("<title>Moonpool run: deck &lt;&amp;&gt; &quot;lift&quot;</title>"), std::string::npos);
   EXPECT_NE(html.find("<span class=\"status stopped\">stopped</span>"), std::string::npos);
   EXPECT_NE(html.find("wire &lt;main_wire&gt; went slack"), std::string::npos);
-  // criteria: one of two met, each with its verdict
-  EXPECT_NE(html.find("Criteria met: 1 of 2."), std::string::npos);
-  EXPECT_NE(html.find("<td>min_clearance</td><td class=\"not-met\">not met</td>"), std::string::npos);
+  // the first screen: operation, sea state, verdicts with the governing values, key events
+  EXPECT_NE(html.find("<h1 id=\"operation\">box lifted off a deck &lt;quickly&gt;</h1>"), std::string::npos);
+  EXPECT_NE(html.find("waves: JONSWAP Hs 1.5 m, Tp 8 s, towards 90 deg"), std::string::npos);
+  EXPECT_NE(html.find("current: 0.5 m/s, towards 45 deg"), std::string::npos);
+  EXPECT_NE(html.find("Criteria met: 1 of 3 (2 not met)"), std::string::npos);
+  EXPECT_NE(html.find("<tr data-criterion=\"min_clearance\"><td>min_clearance</td><td class=\"not-met\">not met</td>"
+                      "<td class=\"governing\">min clearance.box.deck 0.2 m at t = 6.50 s; limit &gt;= 0.5 m</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("max main_wire.tension 110 kN at t = 10.00 s; limit &lt;= 200 kN"), std::string::npos);
+  EXPECT_NE(html.find("2 contact_start events (allowed 0), the first at t = 2.50 s"), std::string::npos);
+  EXPECT_NE(html.find("<li data-key-event=\"first_impact\"><b>first impact</b> <span class=\"t\">t = 2.50 s</span> "
+                      "contact_start box.deck (2 in all)</li>"),
+            std::string::npos);
+  EXPECT_LT(html.find("id=\"overview\""), html.find("id=\"criteria\""));
   // the extra section as a subjects x keys table
   EXPECT_NE(html.find("<h2>splash_zone</h2>"), std::string::npos);
   EXPECT_NE(html.find("<th>max_slamming_force_N</th>"), std::string::npos);
@@ -169,6 +202,114 @@ TEST(Report, MissingSummaryIsAnError) {
   fs::remove_all(dir);
 }
 
+// --- reading the page as Chromium rendered it --------------------------------------------------
+
+std::string decodeEntities(std::string s) {
+  const std::vector<std::pair<std::string, std::string>> entities = {
+      {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&#39;", "'"}, {"&nbsp;", " "}, {"&amp;", "&"}};
+  for (const auto& [from, to] : entities) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+      s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+// the text of a piece of markup: tags dropped, entities decoded, white space collapsed
+std::string textOf(const std::string& html) {
+  std::string out;
+  bool in_tag = false;
+  for (const char c : html) {
+    if (c == '<') in_tag = true;
+    else if (c == '>') in_tag = false;
+    else if (!in_tag) out += c;
+  }
+  out = decodeEntities(out);
+  std::string collapsed;
+  for (const char c : out) {
+    const bool space = c == ' ' || c == '\n' || c == '\t';
+    if (space && (collapsed.empty() || collapsed.back() == ' ')) continue;
+    collapsed += space ? ' ' : c;
+  }
+  while (!collapsed.empty() && collapsed.back() == ' ') collapsed.pop_back();
+  return collapsed;
+}
+
+// the element that carries `attribute` (e.g. id="verdict"), from its start tag to its end tag
+std::string element(const std::string& dom, const std::string& attribute, std::size_t from = 0) {
+  const std::size_t at = dom.find(attribute, from);
+  if (at == std::string::npos) return {};
+  const std::size_t open = dom.rfind('<', at);
+  std::size_t name_end = open + 1;
+  while (name_end < dom.size() && std::isalnum(static_cast<unsigned char>(dom[name_end]))) ++name_end;
+  const std::string tag = dom.substr(open + 1, name_end - open - 1);
+  int depth = 0;
+  for (std::size_t i = open; i < dom.size(); ++i) {
+    if (dom.compare(i, tag.size() + 1, "<" + tag) == 0 && !std::isalnum(static_cast<unsigned char>(dom[i + tag.size() + 1]))) ++depth;
+    if (dom.compare(i, tag.size() + 3, "</" + tag + ">") == 0 && --depth == 0) return dom.substr(open, i + tag.size() + 3 - open);
+  }
+  return {};
+}
+
+std::string attributeOf(const std::string& start_tag, const std::string& name) {
+  const std::size_t at = start_tag.find(" " + name + "=\"");
+  if (at == std::string::npos) return {};
+  const std::size_t begin = at + name.size() + 3;
+  return decodeEntities(start_tag.substr(begin, start_tag.find('"', begin) - begin));
+}
+
+struct Row {
+  std::string start_tag;           // <tr ...>
+  std::vector<std::string> cells;  // the text of each th and td
+};
+
+// the rows of a table's body
+std::vector<Row> bodyRows(const std::string& table) {
+  std::vector<Row> rows;
+  const std::string body = element(table, "<tbody");
+  for (std::size_t at = body.find("<tr"); at != std::string::npos; at = body.find("<tr", at + 1)) {
+    const std::string tr = element(body, "<tr", at);
+    Row r;
+    r.start_tag = tr.substr(0, tr.find('>') + 1);
+    for (std::size_t c = tr.find("<t", 3); c != std::string::npos; c = tr.find("<t", c + 1)) {
+      if (tr.compare(c, 3, "<th") != 0 && tr.compare(c, 3, "<td") != 0) continue;
+      r.cells.push_back(textOf(element(tr, tr.substr(c, 3), c)));
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+// a shown quantity ("110 kN", "0.2 m", "5 deg") back in the summary's SI unit
+double siValue(const std::string& text) {
+  std::istringstream in(text);
+  double v = NAN;
+  std::string unit;
+  in >> v >> unit;
+  if (unit == "kN") return v * 1e3;
+  if (unit == "MN") return v * 1e6;
+  if (unit == "deg") return v * std::numbers::pi / 180.0;
+  return v;
+}
+
+// the number that follows `before` in text
+double numberAfter(const std::string& text, const std::string& before) {
+  const std::size_t at = text.find(before);
+  return at == std::string::npos ? NAN : std::strtod(text.c_str() + at + before.size(), nullptr);
+}
+
+// a summary value as the page must show it (6 significant digits, null as n/a)
+void expectShows(const std::string& shown, const nlohmann::json& v, const std::string& what) {
+  if (v.is_null()) {
+    EXPECT_EQ(shown, "n/a") << what;
+  } else if (v.is_number()) {
+    const double x = v.get<double>();
+    // 6 significant digits on the page: relative 5e-6 of the value
+    EXPECT_NEAR(std::strtod(shown.c_str(), nullptr), x, 5e-6 * std::abs(x) + 1e-300) << what << ": " << shown;
+  } else if (v.is_string()) {
+    EXPECT_EQ(shown, v.get<std::string>()) << what;
+  }
+}
+
 // load a page in headless Chromium (fresh profile, no network services) and return its DOM
 // after the page's scripts and images have had 5 s of virtual time
 std::string dumpDom(const fs::path& page, const fs::path& profile) {
@@ -219,6 +360,106 @@ TEST(Report, LoadsInHeadlessChromiumWithImagesAndWithoutScriptErrors) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("two headless chromium loads: %.1f s\n", seconds);
   fs::remove_all(profile);
+  fs::remove_all(dir);
+}
+
+// What the planner reads, as Chromium renders it, against summary.json: every criterion's
+// verdict and governing value, the key events, the event count and every event, the run table
+// and the channel statistics.
+TEST(Report, PageShowsWhatTheSummarySays) {
+  if (!haveProgram({"chromium", "--version"}))
+    GTEST_SKIP() << "chromium not installed (Debian package chromium)";
+  const fs::path dir = writeRun("content");
+  const fs::path page = writeReportHtml(dir, {});
+  const nlohmann::json summary = nlohmann::json::parse(readText(dir / "summary.json"));
+  char profile_name[] = "/tmp/moonpool_report_chromium_XXXXXX";
+  ASSERT_NE(mkdtemp(profile_name), nullptr);
+  const std::string dom = dumpDom(page, profile_name);
+  fs::remove_all(profile_name);
+  ASSERT_NE(dom.find("data-js-errors=\"0\""), std::string::npos) << dom.substr(0, 600);
+
+  // the operation and the sea state
+  EXPECT_EQ(textOf(element(dom, "id=\"operation\"")), summary["scene"]["description"].get<std::string>());
+  const std::string sea = textOf(element(dom, "id=\"sea-state\""));
+  EXPECT_DOUBLE_EQ(numberAfter(sea, "Hs "), summary["sea_state"]["waves"]["hs_m"].get<double>()) << sea;
+  EXPECT_DOUBLE_EQ(numberAfter(sea, "Tp "), summary["sea_state"]["waves"]["tp_s"].get<double>()) << sea;
+
+  // the verdicts: the headline count and one row per criterion with its verdict and worst value
+  const nlohmann::json& criteria = summary["criteria"];
+  int met = 0;
+  for (const auto& [name, c] : criteria.items()) met += c["met"] == "yes";
+  const std::string verdict = element(dom, "id=\"verdict\"");
+  EXPECT_EQ(attributeOf(verdict, "data-met"), std::to_string(met));
+  EXPECT_EQ(attributeOf(verdict, "data-total"), std::to_string(criteria.size()));
+  EXPECT_NE(textOf(verdict).find("Criteria met: " + std::to_string(met) + " of " + std::to_string(criteria.size())),
+            std::string::npos) << textOf(verdict);
+  const std::vector<Row> rows = bodyRows(element(dom, "id=\"criteria-overview\""));
+  ASSERT_EQ(rows.size(), criteria.size());
+  for (const Row& r : rows) {
+    const std::string name = attributeOf(r.start_tag, "data-criterion");
+    ASSERT_TRUE(criteria.contains(name)) << name;
+    const nlohmann::json& c = criteria[name];
+    ASSERT_EQ(r.cells.size(), 3u);
+    EXPECT_EQ(r.cells[0], name);
+    EXPECT_EQ(r.cells[1], c["met"] == "yes" ? "met" : "not met") << name;
+    const std::string& governing = r.cells[2];
+    const double worst = c["worst_value"].get<double>();
+    if (c["kind"] == "no_event") {
+      EXPECT_EQ(std::strtod(governing.c_str(), nullptr), worst) << governing;
+    } else {
+      // shown with 4 significant digits: relative 5e-4
+      const std::string shown = governing.substr(governing.find(c["target"].get<std::string>()) + c["target"].get<std::string>().size());
+      EXPECT_NEAR(siValue(shown), worst, 5e-4 * std::abs(worst)) << governing;
+    }
+    // the time to the shown 0.01 s
+    EXPECT_NEAR(numberAfter(governing, "t = "), c["t_worst"].get<double>(), 0.005) << governing;
+  }
+
+  // the key events and the event count
+  const nlohmann::json& events = summary["events"];
+  const auto firstOf = [&](const std::string& type, double after) {
+    for (const auto& e : events)
+      if (e["type"] == type && e["t"].get<double>() > after) return e["t"].get<double>();
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const double lift_off = firstOf("lift_off", -1.0);
+  const auto keyEventTime = [&](const std::string& id) {
+    return numberAfter(textOf(element(dom, "data-key-event=\"" + id + "\"")), "t = ");
+  };
+  EXPECT_NEAR(keyEventTime("lift_off"), lift_off, 0.005);
+  EXPECT_NEAR(keyEventTime("first_impact"), firstOf("contact_start", lift_off), 0.005);
+  EXPECT_NEAR(keyEventTime("slack"), firstOf("slack", -1.0), 0.005);
+  EXPECT_EQ(textOf(element(dom, "class=\"count\"")), std::to_string(events.size()));
+  const std::vector<Row> event_rows = bodyRows(element(dom, "class=\"events\""));
+  ASSERT_EQ(event_rows.size(), events.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    expectShows(event_rows[i].cells[0], events[i]["t"], "event " + std::to_string(i) + " t");
+    EXPECT_EQ(event_rows[i].cells[1], events[i]["type"].get<std::string>());
+    EXPECT_EQ(event_rows[i].cells[2], events[i]["subject"].get<std::string>());
+  }
+
+  // the run table: every row it shows is the summary's value under its key
+  const std::vector<Row> run_rows = bodyRows(element(dom, "class=\"summary\""));
+  std::size_t checked = 0;
+  for (const Row& r : run_rows) {
+    std::string key = attributeOf(r.start_tag, "data-key");
+    nlohmann::json v = summary;
+    for (std::size_t dot; (dot = key.find('.')) != std::string::npos; key = key.substr(dot + 1)) v = v[key.substr(0, dot)];
+    ASSERT_TRUE(v.contains(key)) << attributeOf(r.start_tag, "data-key");
+    expectShows(r.cells[1], v[key], attributeOf(r.start_tag, "data-key"));
+    ++checked;
+  }
+  EXPECT_GE(checked, 12u);  // scene (4), seed, dt, duration, output interval, simulated time, steps, status, reason, performance
+
+  // the statistics: min, t_min, max, t_max, mean, std, samples of every channel
+  const std::vector<Row> stats = bodyRows(element(dom, "class=\"statistics\""));
+  ASSERT_EQ(stats.size(), summary["channels"].size());
+  for (const Row& r : stats) {
+    const nlohmann::json& c = summary["channels"][r.cells[0]];
+    EXPECT_EQ(r.cells[1], c["unit"].get<std::string>());
+    const char* keys[] = {"min", "t_min", "max", "t_max", "mean", "std", "samples"};
+    for (std::size_t k = 0; k < std::size(keys); ++k) expectShows(r.cells[2 + k], c[keys[k]], r.cells[0] + " " + keys[k]);
+  }
   fs::remove_all(dir);
 }
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "render/video_writer.hpp"
@@ -78,11 +79,6 @@ std::string fileSafe(const std::string& text) {
   return s;
 }
 
-struct Group {
-  std::string stem, title;
-  std::vector<std::size_t> columns;
-};
-
 // the body of a motion channel "<body>.<component>", or empty
 std::string motionBody(const std::string& name, const std::vector<std::string>& components) {
   for (const std::string& c : components) {
@@ -104,10 +100,10 @@ struct TempFiles {
 
 struct PlotEvent {
   double t = 0.0;  // [s]
-  std::string label;
+  std::string type, subject;
 };
 
-// events of summary.json merged by time (in file order), labelled "type subject"
+// events of summary.json with a finite time, in file order
 std::vector<PlotEvent> readEvents(const nlohmann::json& summary) {
   std::vector<PlotEvent> events;
   if (!summary.contains("events") || !summary["events"].is_array()) return events;
@@ -115,15 +111,10 @@ std::vector<PlotEvent> readEvents(const nlohmann::json& summary) {
     if (!e.is_object() || !e.contains("t") || !e["t"].is_number()) continue;
     const double t = e["t"].get<double>();
     if (!std::isfinite(t)) continue;
-    std::string label = e.value("type", std::string());
-    const std::string subject = e.value("subject", std::string());
-    if (!subject.empty()) label += (label.empty() ? "" : " ") + subject;
-    const auto same = std::find_if(events.begin(), events.end(), [t](const PlotEvent& p) { return p.t == t; });
-    if (same == events.end()) {
-      events.push_back({t, label});
-    } else if (!label.empty()) {
-      same->label += ", " + label;
-    }
+    const auto text = [&e](const char* key) {
+      return e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string();
+    };
+    events.push_back({t, text("type"), text("subject")});
   }
   return events;
 }
@@ -137,9 +128,9 @@ std::pair<std::string, double> shownUnit(const std::string& unit) {
   return {unit, 1.0};
 }
 
-// curve colours; the event colour (red) is kept out of it so event lines stand apart
-constexpr const char* kPalette[] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
-                                    "#17becf", "#7f7f7f", "#bcbd22", "#e377c2"};
+// curve colours, one per body, line or element; red is kept for the events
+constexpr const char* kPalette[] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf",
+                                    "#7f7f7f", "#bcbd22", "#e377c2", "#393b79", "#637939", "#8c6d31"};
 constexpr const char* kEventColour = "#d62728";
 
 }  // namespace
@@ -187,90 +178,148 @@ TimeSeries readTimeSeries(const fs::path& csv_path) {
 
 std::vector<PlotSpec> planPlots(const TimeSeries& series, const std::map<std::string, std::string>& units) {
   const std::vector<std::string>& names = series.names;
-  const std::vector<std::string> position = {"x", "y", "z"};
-  const std::vector<std::string> attitude = {"roll", "pitch", "yaw"};
-
-  // bodies in order of their first motion channel
-  std::vector<std::string> bodies;
-  for (const std::string& n : names) {
-    std::string body = motionBody(n, position);
-    if (body.empty()) body = motionBody(n, attitude);
-    if (!body.empty() && std::find(bodies.begin(), bodies.end(), body) == bodies.end()) bodies.push_back(body);
-  }
-  const auto select = [&](auto&& keep) {
-    std::vector<std::size_t> cols;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (keep(names[i])) cols.push_back(i);
-    }
-    return cols;
+  const auto find = [&](const std::string& name) -> std::optional<std::size_t> {
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? std::nullopt : std::optional<std::size_t>(it - names.begin());
   };
-  const auto componentsOf = [&](const std::string& body, const std::vector<std::string>& comps) {
-    std::vector<std::size_t> cols;
-    for (const std::string& c : comps) {
-      const auto it = std::find(names.begin(), names.end(), body + "." + c);
-      if (it != names.end()) cols.push_back(static_cast<std::size_t>(it - names.begin()));
+  const auto varies = [&](std::size_t c) {
+    double first = std::numeric_limits<double>::quiet_NaN();
+    for (const double v : series.values[c]) {
+      if (!std::isfinite(v)) continue;
+      if (std::isnan(first)) first = v;
+      else if (v != first) return true;
     }
-    return cols;
+    return false;
   };
-
-  std::vector<Group> groups;
-  for (const std::string& b : bodies) {
-    groups.push_back({b + "_position", b + ": position", componentsOf(b, position)});
-    groups.push_back({b + "_attitude", b + ": attitude", componentsOf(b, attitude)});
-  }
-  groups.push_back({"tensions", "Wire and sling tensions",
-                    select([](const std::string& n) { return endsWith(n, ".tension"); })});
-  groups.push_back({"contact", "Contact forces",
-                    select([](const std::string& n) { return n.find(".contact.") != std::string::npos; })});
-  groups.push_back({"clearance", "Clearances", select([](const std::string& n) { return endsWith(n, ".clearance"); })});
-  groups.push_back({"slamming_buoyancy", "Slamming and buoyancy", select([](const std::string& n) {
-                      return endsWith(n, ".slamming.fz") || endsWith(n, ".hydrostatic.fz") ||
-                             endsWith(n, ".buoyancy_rate");
-                    })});
-  groups.push_back({"wave_probes", "Wave probes", select([](const std::string& n) { return endsWith(n, ".elevation"); })});
-
   const auto unitOf = [&](std::size_t c) {
     const auto it = units.find(names[c]);
     return it == units.end() ? std::string() : it->second;
   };
-  const auto hasFinite = [&](std::size_t c) {
-    return std::any_of(series.values[c].begin(), series.values[c].end(), [](double v) { return std::isfinite(v); });
+  // the names "<prefix>.<suffix>" for a suffix, in file order, as prefixes
+  const auto prefixesOf = [&](const std::string& suffix) {
+    std::vector<std::string> out;
+    for (const std::string& n : names)
+      if (endsWith(n, "." + suffix) && n.size() > suffix.size() + 1) out.push_back(n.substr(0, n.size() - suffix.size() - 1));
+    return out;
   };
-  const auto allZero = [&](const std::vector<std::size_t>& cols) {
-    return std::all_of(cols.begin(), cols.end(), [&](std::size_t c) {
-      return std::all_of(series.values[c].begin(), series.values[c].end(),
-                         [](double v) { return !std::isfinite(v) || v == 0.0; });
-    });
+  const auto has = [&](const std::string& name) { return find(name).has_value(); };
+
+  // colours: bodies first (in order of their first motion channel), then every other subject as it comes
+  std::map<std::string, std::size_t> colour_of;
+  const auto colour = [&](const std::string& subject) {
+    const auto it = colour_of.emplace(subject, colour_of.size()).first;
+    return std::string(kPalette[it->second % std::size(kPalette)]);
   };
+  std::vector<std::string> bodies;
+  for (const std::string& n : names)
+    for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw"})
+      if (const std::string b = motionBody(n, {c}); !b.empty() && b.find('.') == std::string::npos &&
+                                                    std::find(bodies.begin(), bodies.end(), b) == bodies.end())
+        bodies.push_back(b);
+  for (const std::string& b : bodies) colour(b);
 
   std::vector<PlotSpec> plots;
-  for (const Group& g : groups) {
-    std::vector<std::size_t> cols;
-    std::copy_if(g.columns.begin(), g.columns.end(), std::back_inserter(cols), hasFinite);
-    // one plot per unit, units in order of first appearance
-    std::vector<std::string> group_units;
-    for (const std::size_t c : cols) {
-      if (std::find(group_units.begin(), group_units.end(), unitOf(c)) == group_units.end())
-        group_units.push_back(unitOf(c));
+  // a panel of the channels "<subject>.<suffix>" of the given subjects that vary
+  const auto panel = [&](const std::string& stem, const std::string& title, const std::string& quantity,
+                         const std::vector<std::string>& subjects, const std::string& suffix,
+                         const std::vector<std::string>& event_subjects = {}) {
+    PlotSpec spec;
+    for (const std::string& subject : subjects) {
+      const auto c = find(subject + (suffix.empty() ? "" : "." + suffix));
+      if (!c || !varies(*c)) continue;
+      spec.columns.push_back(*c);
+      // a contact pair has one colour and one name for its force and its clearance
+      std::string key = subject;
+      for (const char* prefix : {"contact.", "clearance."})
+        if (key.rfind(prefix, 0) == 0) key = key.substr(std::string(prefix).size());
+      spec.colours.push_back(colour(key));
+      spec.keys.push_back(key);
     }
-    for (const std::string& unit : group_units) {
-      PlotSpec spec;
-      std::copy_if(cols.begin(), cols.end(), std::back_inserter(spec.columns),
-                   [&](std::size_t c) { return unitOf(c) == unit; });
-      if (allZero(spec.columns)) continue;
-      const auto [shown, scale] = shownUnit(unit);
-      spec.stem = g.stem;
-      spec.title = g.title;
-      if (group_units.size() > 1) {
-        spec.stem += "_" + (unit.empty() ? std::string("nounit") : unit);
-        spec.title += " [" + unit + "]";
-      }
-      spec.stem = fileSafe(spec.stem);
-      spec.y_label = shown.empty() ? std::string() : "[" + shown + "]";
-      spec.scale = scale;
-      plots.push_back(std::move(spec));
-    }
+    if (spec.columns.empty()) return;
+    const auto [shown, scale] = shownUnit(unitOf(spec.columns.front()));
+    spec.stem = fileSafe(stem);
+    spec.title = title;
+    spec.y_label = quantity + (shown.empty() ? std::string() : " [" + shown + "]");
+    spec.scale = scale;
+    spec.event_subjects = event_subjects;
+    plots.push_back(std::move(spec));
+  };
+
+  for (const std::string& b : bodies) {
+    for (const auto& [c, q] : std::vector<std::pair<std::string, std::string>>{
+             {"x", "surge x"}, {"y", "sway y"}, {"z", "heave z"}, {"roll", "roll"}, {"pitch", "pitch"}, {"yaw", "yaw"}})
+      panel(b + "_motion", b + ": motion", q, {b}, c);
   }
+  const std::vector<std::string> cranes = prefixesOf("tip_z");
+  for (const std::string& c : cranes) {
+    panel(c + "_crane", c + ": crane", "boom tip height", {c}, "tip_z");
+    panel(c + "_crane", c + ": crane", "slew", {c}, "slew");
+    panel(c + "_crane", c + ": crane", "luff", {c}, "luff");
+  }
+
+  // the couplings' elements by the channels they have
+  std::vector<std::string> arms, cones, grippers, bumpers, springs, fastenings;
+  for (const std::string& e : prefixesOf("force")) {
+    if (e.rfind("contact.", 0) == 0) continue;
+    if (has(e + ".vertical_force")) arms.push_back(e);
+    else if (has(e + ".radial_offset")) cones.push_back(e);
+    else if (has(e + ".moment")) fastenings.push_back(e);
+    else if (has(e + ".offset")) grippers.push_back(e);
+    else if (has(e + ".extension")) springs.push_back(e);
+    else if (has(e + ".compression")) bumpers.push_back(e);
+  }
+  std::vector<std::string> lines;
+  for (const std::string& l : prefixesOf("tension"))
+    if (std::find(springs.begin(), springs.end(), l) == springs.end()) lines.push_back(l);
+  panel("tensions", "Wire and sling tensions", "tension", lines, "tension");
+
+  std::vector<std::string> pairs;
+  for (const std::string& n : names)
+    if (n.rfind("clearance.", 0) == 0) pairs.push_back(n.substr(10));
+  for (const std::string& p : prefixesOf("force"))
+    if (p.rfind("contact.", 0) == 0 && std::find(pairs.begin(), pairs.end(), p.substr(8)) == pairs.end())
+      pairs.push_back(p.substr(8));
+  {
+    std::vector<std::string> contact, clearance;
+    for (const std::string& p : pairs) {
+      contact.push_back("contact." + p);
+      clearance.push_back("clearance." + p);
+    }
+    panel("contact", "Contact and clearance", "normal contact force", contact, "force");
+    panel("contact", "Contact and clearance", "clearance", clearance, "");  // "clearance.<pair>" itself
+  }
+  panel("slamming_buoyancy", "Slamming and buoyancy", "slamming force z", bodies, "slamming.fz");
+  panel("slamming_buoyancy", "Slamming and buoyancy", "hydrostatic force z", bodies, "hydrostatic.fz");
+  panel("slamming_buoyancy", "Slamming and buoyancy", "buoyancy rate", bodies, "buoyancy_rate");
+  const std::vector<std::string> moorings = prefixesOf("fairlead_tension");
+  panel("mooring", "Mooring lines", "fairlead tension", moorings, "fairlead_tension");
+  panel("mooring", "Mooring lines", "anchor tension", moorings, "anchor_tension");
+
+  for (const std::string& m : prefixesOf("heave_velocity")) {
+    const std::string stem = "mating_" + m, title = "Mating " + m;
+    panel(stem, title, "relative surge", {m}, "surge", {m});
+    panel(stem, title, "relative sway", {m}, "sway", {m});
+    panel(stem, title, "relative heave", {m}, "heave", {m});
+    panel(stem, title, "relative heave velocity", {m}, "heave_velocity", {m});
+    panel(stem, title, "contact force", {m}, "contact_force", {m});
+  }
+  panel("lifting_arms", "Lifting arms", "vertical force", arms, "vertical_force", arms);
+  panel("lifting_arms", "Lifting arms", "lateral force", arms, "lateral_force", arms);
+  panel("lifting_arms", "Lifting arms", "compression", arms, "compression", arms);
+  panel("docking_cones", "Docking cones", "force", cones, "force", cones);
+  panel("docking_cones", "Docking cones", "pin offset from the axis", cones, "radial_offset", cones);
+  panel("docking_cones", "Docking cones", "pin height above the cone bottom", cones, "axial_position", cones);
+  panel("grippers", "Grippers", "force", grippers, "force", grippers);
+  panel("grippers", "Grippers", "offset", grippers, "offset", grippers);
+  for (const std::string& b : bumpers) {
+    panel("bumper_" + b, "Bumper " + b, "force", {b}, "force", {b});
+    panel("bumper_" + b, "Bumper " + b, "compression", {b}, "compression", {b});
+  }
+  panel("springs", "Springs", "tension", springs, "tension", springs);
+  panel("springs", "Springs", "extension", springs, "extension", springs);
+  panel("sea_fastenings", "Sea fastenings", "force", fastenings, "force", fastenings);
+  panel("sea_fastenings", "Sea fastenings", "moment", fastenings, "moment", fastenings);
+  panel("wave_probes", "Wave probes", "surface elevation", prefixesOf("elevation"), "elevation");
   return plots;
 }
 
@@ -278,6 +327,7 @@ std::vector<std::string> PlotsDef::validate() const {
   std::vector<std::string> problems;
   if (width < 200 || width > 8000) problems.push_back("plots.width must be in 200..8000 px");
   if (height < 150 || height > 8000) problems.push_back("plots.height must be in 150..8000 px");
+  if (panel_height < 60 || panel_height > 4000) problems.push_back("plots.panel_height must be in 60..4000 px");
   if (program.empty()) problems.push_back("plots.program must not be empty");
   if (max_event_labels < 0) problems.push_back("plots.max_event_labels must not be negative");
   return problems;
@@ -352,47 +402,89 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
   std::erase_if(events, [&](const PlotEvent& e) { return e.t < t0 || e.t > t1; });
 
   std::ostringstream gp;
-  gp << "set terminal pngcairo size " << def.width << "," << def.height
-     << " noenhanced background '#ffffff' font 'sans,10'\n"
-     << "set grid lc rgb '#dddddd'\n"
-     << "set key outside right top\n"
-     // fixed margins so that the time axes of all plots line up
-     << "set lmargin at screen 0.08\nset rmargin at screen 0.80\n"
-     << "set xlabel 't [s]'\n"
-     // headroom above and below so that a flat peak does not hide in the border
-     << "set offsets 0, 0, graph 0.05, graph 0.05\n"
-     << "set xrange [" << formatDouble(t0) << ":" << formatDouble(t1) << "]\n";
+  gp << "set grid lc rgb '#dddddd'\n"
+     << "set xrange [" << formatDouble(t0) << ":" << formatDouble(t1) << "]\n"
+     // fixed margins so that the time axes of all panels and plots line up
+     << "set lmargin at screen 0.10\nset rmargin at screen 0.80\n";
   std::vector<PlotFile> files;
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const PlotSpec& p = plan[i];
+  for (std::size_t first = 0; first < plan.size();) {
+    std::size_t end = first;
+    while (end < plan.size() && plan[end].stem == plan[first].stem) ++end;
+    const std::size_t n_panels = end - first;
     char index[24];
-    std::snprintf(index, sizeof index, "%02zu", i + 1);
-    const fs::path png = run_dir / ("plot_" + std::string(index) + "_" + p.stem + ".png");
-    files.push_back({png, p.title});
-    gp << "set output " << quoted(png.string()) << "\n"
-       << "set title " << quoted(p.title) << "\n"
-       << "set ylabel " << quoted(p.y_label) << "\n"
-       << "unset arrow\nunset label\n";
-    for (std::size_t e = 0; e < events.size(); ++e) {
-      const std::string at = formatDouble(events[e].t);
-      gp << "set arrow " << e + 1 << " from " << at << ", graph 0 to " << at
-         << ", graph 1 nohead front lw 2 lc rgb '" << kEventColour << "'\n";
-      if (static_cast<int>(e) < def.max_event_labels && !events[e].label.empty()) {
-        gp << "set label " << e + 1 << " " << quoted(events[e].label) << " at " << at
-           << ", graph 0.98 rotate by 90 right front offset -0.8,0 tc rgb '" << kEventColour << "' font ',8'\n";
+    std::snprintf(index, sizeof index, "%02zu", files.size() + 1);
+    const fs::path png = run_dir / ("plot_" + std::string(index) + "_" + plan[first].stem + ".png");
+    files.push_back({png, plan[first].title});
+
+    // the lane: the events of the plot's subjects, one row per type in order of first occurrence;
+    // types beyond max_event_labels share a last row "other"
+    const std::vector<std::string>& subjects = plan[first].event_subjects;
+    std::vector<std::string> types;
+    std::vector<std::pair<double, std::size_t>> marks;  // (t, row)
+    for (const PlotEvent& e : events) {
+      if (!subjects.empty() && std::find(subjects.begin(), subjects.end(), e.subject) == subjects.end()) continue;
+      auto it = std::find(types.begin(), types.end(), e.type);
+      if (it == types.end()) {
+        if (static_cast<int>(types.size()) >= def.max_event_labels) {
+          it = std::find(types.begin(), types.end(), std::string("other"));
+          if (it == types.end()) it = types.insert(types.end(), "other");
+        } else {
+          it = types.insert(types.end(), e.type);
+        }
       }
+      marks.emplace_back(e.t, static_cast<std::size_t>(it - types.begin()) + 1);
     }
-    gp << "plot ";
-    for (std::size_t k = 0; k < p.columns.size(); ++k) {
-      const std::size_t col = data_column.at(p.columns[k]);
-      const std::string y = p.scale == 1.0 ? std::to_string(col)
-                                           : "($" + std::to_string(col) + "*" + formatDouble(p.scale) + ")";
-      gp << (k ? ", \\\n     " : "") << quoted(data_path.string()) << " using 1:" << y << " with lines lw 1.5 lc rgb '"
-         << kPalette[k % std::size(kPalette)] << "' title " << quoted(series.names[p.columns[k]]);
+
+    // layout in pixels from the top: title, lane, panels, the time axis labels
+    const double lane_px = types.empty() ? 0.0 : 30.0 + 16.0 * static_cast<double>(types.size());
+    const double height_px = def.height + static_cast<double>(n_panels - 1) * def.panel_height + lane_px;
+    const double title_px = 34.0, axis_px = 48.0, gap_px = 10.0;
+    const double panel_px = (height_px - title_px - axis_px - lane_px - gap_px * static_cast<double>(n_panels)) /
+                            static_cast<double>(n_panels);
+    const auto screen = [&](double px_from_top) { return formatDouble(1.0 - px_from_top / height_px); };
+    gp << "set terminal pngcairo size " << def.width << "," << std::lround(height_px)
+       << " noenhanced background '#ffffff' font 'sans,10'\n"
+       << "set output " << quoted(png.string()) << "\n"
+       << "set multiplot title " << quoted(plan[first].title) << " font ',12'\n";
+    double y = title_px;
+    if (!types.empty()) {
+      gp << "$events << EOD\n";
+      for (const auto& [t, row] : marks) gp << formatDouble(t) << " " << row << "\n";
+      gp << "EOD\n"
+         << "set tmargin at screen " << screen(y) << "\nset bmargin at screen " << screen(y + lane_px - 4.0) << "\n"
+         << "set yrange [" << types.size() << ".5:0.5]\nset ytics (";  // the first type on top
+      for (std::size_t k = 0; k < types.size(); ++k) gp << (k ? ", " : "") << quoted(types[k]) << " " << k + 1;
+      gp << ") font ',9'\nset format x ''\nunset xlabel\nunset ylabel\nunset key\nset grid xtics ytics\n"
+         << "plot $events using 1:2 with points pt 9 ps 1.3 lc rgb '" << kEventColour << "' notitle\n"
+         << "set yrange [*:*]\nset ytics autofreq font ',10'\n";
+      y += lane_px;
     }
-    gp << "\n";
+    for (std::size_t i = first; i < end; ++i) {
+      const PlotSpec& p = plan[i];
+      const bool last = i + 1 == end;
+      gp << "set tmargin at screen " << screen(y + gap_px) << "\nset bmargin at screen " << screen(y + gap_px + panel_px)
+         << "\nset ylabel " << quoted(p.y_label) << "\n"
+         << (last ? "set format x '%g'\nset xlabel 't [s]'\n" : "set format x ''\nunset xlabel\n")
+         << "set key outside right top\nset grid xtics ytics\n"
+         // headroom above and below so that a flat peak does not hide in the border
+         << "set offsets 0, 0, graph 0.05, graph 0.05\n"
+         << "plot ";
+      for (std::size_t k = 0; k < p.columns.size(); ++k) {
+        const std::size_t col = data_column.at(p.columns[k]);
+        const std::string yv = p.scale == 1.0 ? std::to_string(col)
+                                              : "($" + std::to_string(col) + "*" + formatDouble(p.scale) + ")";
+        const std::string rgb = k < p.colours.size() ? p.colours[k] : kPalette[k % std::size(kPalette)];
+        const std::string key = k < p.keys.size() ? p.keys[k] : series.names[p.columns[k]];
+        gp << (k ? ", \\\n     " : "") << quoted(data_path.string()) << " using 1:" << yv
+           << " with lines lw 1.5 lc rgb '" << rgb << "' title " << quoted(key);
+      }
+      gp << "\nset offsets 0, 0, 0, 0\n";
+      y += gap_px + panel_px;
+    }
+    gp << "unset multiplot\nset output\n";
+    first = end;
   }
-  gp << "set output\n";
+
   {
     std::ofstream script(script_path, std::ios::binary);
     script << gp.str();

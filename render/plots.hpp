@@ -1,7 +1,7 @@
 #pragma once
 // Plots of a run's results folder through the gnuplot program: the channels users look at first,
-// grouped (per body its position and attitude; wire and sling tensions; contact forces;
-// clearances; slamming and buoyancy; wave probes), with the run's events as vertical lines.
+// grouped into plots of one panel per quantity (see planPlots), with the run's events as markers
+// in a lane of their own above the panels.
 // gnuplot starts from an argument vector (render::runProgram), never through a shell; its script
 // and data go through temporary files in the run folder that are removed afterwards.
 
@@ -31,27 +31,35 @@ struct TimeSeries {
 // Read timeseries.csv; throws PlotError naming the file and line when it is missing or malformed.
 TimeSeries readTimeSeries(const std::filesystem::path& csv_path);
 
-// One planned plot: channels of one unit drawn against t.
+// One panel of a plot: one quantity in one unit against t. Consecutive specs with the same stem
+// form one plot (one PNG): their panels one above the other on one time axis, under a lane of
+// the run's events (one row per event type, a marker per event).
 struct PlotSpec {
-  std::string stem;                  // file name part, e.g. "manifold_position"
-  std::string title;                 // e.g. "manifold: position"
-  std::string y_label;               // axis label with the plotted unit, e.g. "[deg]"
+  std::string stem;                  // file name part, e.g. "jacket_motion"
+  std::string title;                 // the plot's title, e.g. "jacket: motion"
+  std::string y_label;               // the panel's quantity with the plotted unit, e.g. "heave z [m]"
   double scale = 1.0;                // plotted value = scale * channel value (rad -> deg: 180/pi)
-  std::vector<std::size_t> columns;  // indices into TimeSeries::names, each with a finite sample
+  std::vector<std::size_t> columns;  // indices into TimeSeries::names, each varying over the run
+  std::vector<std::string> colours;  // per column "#rrggbb": one colour per body, line or element in every plot
+  std::vector<std::string> keys;     // per column, the legend entry (the body, line or element)
+  std::vector<std::string> event_subjects;  // the lane shows the events of these subjects; empty: all events
 };
 
-// Group the channels into plots, in the order: per body (first appearance) position then
-// attitude, tensions, contact forces, clearances, slamming and buoyancy, wave probes. A group with
-// channels of several units becomes one plot per unit; channels without any finite sample are
-// left out, and a plot whose samples are all zero is skipped. units maps channel name -> unit.
+// Plan the plots, in the order: per body its motion (surge, sway, heave, roll, pitch, yaw), crane
+// tip and angles, tensions, contact forces and clearances, slamming and buoyancy, mooring, per
+// mating its relative motion and contact force, lifting arms, docking cones, grippers, per bumper
+// its force and compression, springs, sea fastenings, wave probes. A channel that stays constant
+// (zero included) or has no finite sample is left out, and so is a panel left with no channel.
+// units maps channel name -> unit.
 std::vector<PlotSpec> planPlots(const TimeSeries& series,
                                 const std::map<std::string, std::string>& units);
 
 struct PlotsDef {
   int width = 1200;                  // [px] of each PNG
-  int height = 480;                  // [px] of each PNG
+  int height = 480;                  // [px] of a PNG with one panel
+  int panel_height = 200;            // [px] each further panel adds
   std::string program = "gnuplot";   // program name or path
-  int max_event_labels = 40;         // event lines beyond this many per plot get no label
+  int max_event_labels = 12;         // event types beyond this many per plot share one lane row "other"
 
   // problems with this definition, each naming the field; empty when valid
   std::vector<std::string> validate() const;
@@ -63,7 +71,7 @@ struct PlotFile {
 };
 
 // Read run_dir/timeseries.csv and run_dir/summary.json (units, events) and write one PNG per
-// planned plot as run_dir/plot_NN_<stem>.png. Returns the written files in plan order (empty when
+// planned plot (per stem) as run_dir/plot_NN_<stem>.png. Returns the written files in plan order (empty when
 // nothing is worth plotting). Throws PlotError when the definition is invalid, a file cannot be
 // read, or gnuplot is missing or fails.
 std::vector<PlotFile> writePlots(const std::filesystem::path& run_dir, const PlotsDef& def = {});

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -43,7 +44,7 @@ void writeText(const fs::path& path, const std::string& text) {
 double elevation(double t) { return std::sin(2.0 * kPi * t / 5.0 + 0.3); }
 
 // a small run: 10 s at 0.02 s with one body, a wire, slamming, buoyancy rate and a probe;
-// attitude and contact stay zero (their plots are skipped); events at 2 s, 6 s (twice), 9 s, 50 s
+// y, attitude and contact stay zero (left out); events at 2 s, 6 s (twice), 9 s, 50 s
 fs::path writeRun(const std::string& name) {
   const fs::path dir = scratchDir(name);
   std::string csv =
@@ -145,7 +146,7 @@ TEST(Plots, ReadsTimeSeriesWithNanAndACutLastLine) {
   fs::remove_all(dir);
 }
 
-TEST(Plots, PlanGroupsSplitsUnitsAndSkipsZeroGroups) {
+TEST(Plots, PlanHasOneQuantityPerPanelLeavesOutConstantChannelsAndKeepsColours) {
   const fs::path dir = writeRun("plan");
   TimeSeries s = readTimeSeries(dir / "timeseries.csv");
   std::map<std::string, std::string> units = {
@@ -154,24 +155,71 @@ TEST(Plots, PlanGroupsSplitsUnitsAndSkipsZeroGroups) {
       {"main_wire.tension", "N"}, {"box.slamming.fz", "N"}, {"box.buoyancy_rate", "N/s"},
       {"probe.elevation", "m"}};
   std::vector<PlotSpec> plan = planPlots(s, units);
-  std::vector<std::string> stems;
-  for (const PlotSpec& p : plan) stems.push_back(p.stem);
-  // attitude and contact are all zero; slamming [N] and buoyancy rate [N/s] get one plot each
-  EXPECT_EQ(stems, (std::vector<std::string>{"box_position", "tensions", "slamming_buoyancy_N",
-                                             "slamming_buoyancy_N_s", "wave_probes"}));
-  ASSERT_EQ(plan.size(), 5u);
-  EXPECT_EQ(plan[0].columns, (std::vector<std::size_t>{0, 1, 2}));
-  EXPECT_EQ(plan[0].y_label, "[m]");
-  EXPECT_EQ(plan[2].title, "Slamming and buoyancy [N]");
+  std::vector<std::string> stems, labels;
+  for (const PlotSpec& p : plan) {
+    stems.push_back(p.stem);
+    labels.push_back(p.y_label);
+  }
+  // y and the attitude stay zero: left out; slamming [N] and buoyancy rate [N/s] are two panels of one plot
+  EXPECT_EQ(stems, (std::vector<std::string>{"box_motion", "box_motion", "tensions", "slamming_buoyancy",
+                                             "slamming_buoyancy", "wave_probes"}));
+  EXPECT_EQ(labels, (std::vector<std::string>{"surge x [m]", "heave z [m]", "tension [N]", "slamming force z [N]",
+                                              "buoyancy rate [N/s]", "surface elevation [m]"}));
+  ASSERT_EQ(plan.size(), 6u);
+  EXPECT_EQ(plan[0].columns, (std::vector<std::size_t>{0}));
+  EXPECT_EQ(plan[0].title, "box: motion");
+  // one colour per subject in every plot: the box's panels share one, the wire and the probe have their own
+  for (const std::size_t i : {0, 1, 3, 4}) {
+    ASSERT_EQ(plan[i].colours.size(), 1u);
+    EXPECT_EQ(plan[i].colours[0], plan[0].colours[0]);
+    EXPECT_EQ(plan[i].keys[0], "box");
+  }
+  EXPECT_NE(plan[2].colours[0], plan[0].colours[0]);
+  EXPECT_NE(plan[5].colours[0], plan[0].colours[0]);
+  EXPECT_NE(plan[5].colours[0], plan[2].colours[0]);
 
-  // a rolling body gets its attitude plot, in degrees
+  // a rolling body gets its roll panel, in degrees; a constant roll is still left out
   for (double& v : s.values[3]) v = 0.1;
+  EXPECT_EQ(planPlots(s, units).size(), 6u);
+  for (std::size_t r = 0; r < s.t.size(); ++r) s.values[3][r] = 0.1 * std::sin(s.t[r]);
   plan = planPlots(s, units);
-  ASSERT_GE(plan.size(), 2u);
-  EXPECT_EQ(plan[1].stem, "box_attitude");
-  EXPECT_EQ(plan[1].y_label, "[deg]");
-  EXPECT_NEAR(plan[1].scale, 180.0 / kPi, 1e-12);  // only round-off of 180/pi
+  ASSERT_GE(plan.size(), 3u);
+  EXPECT_EQ(plan[2].stem, "box_motion");
+  EXPECT_EQ(plan[2].y_label, "roll [deg]");
+  EXPECT_NEAR(plan[2].scale, 180.0 / kPi, 1e-12);  // only round-off of 180/pi
   fs::remove_all(dir);
+}
+
+TEST(Plots, CouplingsGetAPlotPerMatingArmGroupAndBumper) {
+  TimeSeries s;
+  s.names = {"LAS1.force", "LAS1.vertical_force", "LAS1.lateral_force", "LAS1.compression",
+             "LAS2.force", "LAS2.vertical_force", "LAS2.lateral_force", "LAS2.compression",
+             "bumpers_lower.force", "bumpers_lower.compression", "DC1.force", "DC1.radial_offset",
+             "DC1.axial_position", "DC1.engaged", "flange.surge", "flange.sway", "flange.heave",
+             "flange.heave_velocity", "flange.contact_force", "flange.in_contact",
+             "contact.a.b.force", "contact.a.b.fx", "contact.c.d.force", "clearance.a.b"};
+  s.t = {0.0, 1.0, 2.0};
+  for (std::size_t c = 0; c < s.names.size(); ++c) s.values.push_back({0.0, 1.0 + c, 0.5});
+  s.values[22] = {0.0, 0.0, 0.0};  // contact.c.d.force stays zero
+  std::map<std::string, std::string> units;
+  for (const std::string& n : s.names) units[n] = "N";
+  const std::vector<PlotSpec> plan = planPlots(s, units);
+  std::vector<std::string> stems;
+  for (const PlotSpec& p : plan)
+    if (stems.empty() || stems.back() != p.stem) stems.push_back(p.stem);
+  EXPECT_EQ(stems, (std::vector<std::string>{"contact", "mating_flange", "lifting_arms", "docking_cones",
+                                             "bumper_bumpers_lower"}));
+  for (const PlotSpec& p : plan) {
+    if (p.stem == "contact") {
+      // the normal force of the pairs that touched, not their components, and the clearance in the pair's colour
+      EXPECT_EQ(p.keys, (std::vector<std::string>{"a.b"}));
+    }
+    if (p.stem == "lifting_arms") {
+      EXPECT_EQ(p.keys, (std::vector<std::string>{"LAS1", "LAS2"}));
+      EXPECT_EQ(p.event_subjects, (std::vector<std::string>{"LAS1", "LAS2"}));
+    }
+  }
+  EXPECT_EQ(plan[0].colours, plan[1].colours);  // contact force and clearance of a.b
 }
 
 TEST(Plots, WritesValidPngsAndRemovesTemporaryFiles) {
@@ -181,15 +229,19 @@ TEST(Plots, WritesValidPngsAndRemovesTemporaryFiles) {
   def.width = 900;
   def.height = 400;
   const std::vector<PlotFile> plots = writePlots(dir, def);
-  ASSERT_EQ(plots.size(), 5u);
-  EXPECT_EQ(plots[0].path, fs::absolute(dir) / "plot_01_box_position.png");
-  EXPECT_EQ(plots[4].title, "Wave probes");
-  for (const PlotFile& p : plots) {
+  ASSERT_EQ(plots.size(), 4u);
+  EXPECT_EQ(plots[0].path, fs::absolute(dir) / "plot_01_box_motion.png");
+  EXPECT_EQ(plots[3].title, "Wave probes");
+  // the lane of 4 event types (lift_off, contact_start, slack, stopped) is 30 + 4 x 16 px high
+  const std::uint32_t lane = 30 + 4 * 16;
+  const std::vector<std::uint32_t> heights = {400 + 200 + lane, 400 + lane, 400 + 200 + lane, 400 + lane};
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const PlotFile& p = plots[i];
     ASSERT_TRUE(fs::exists(p.path)) << p.path;
     const PngHeader h = readPngHeader(p.path);
     EXPECT_TRUE(h.signature_ok) << p.path;
     EXPECT_EQ(h.width, 900u);
-    EXPECT_EQ(h.height, 400u);
+    EXPECT_EQ(h.height, heights[i]) << p.path;
     EXPECT_EQ(h.bit_depth, 8);
     // a plot with axes, curves and text compresses to more than a few kilobytes
     EXPECT_GT(fs::file_size(p.path), 5000u) << p.path;
@@ -200,24 +252,32 @@ TEST(Plots, WritesValidPngsAndRemovesTemporaryFiles) {
   fs::remove_all(dir);
 }
 
-TEST(Plots, SineCurveAndEventLinesAreWhereTheyBelong) {
+int hexByte(const std::string& colour, int at) { return std::stoi(colour.substr(at, 2), nullptr, 16); }
+
+TEST(Plots, SineCurveInItsPanelAndEventMarkersInTheirLane) {
   if (!haveGnuplot()) GTEST_SKIP() << "gnuplot not installed (Debian package gnuplot-nox)";
   const fs::path dir = writeRun("sine");
   const std::vector<PlotFile> plots = writePlots(dir);
   const Image img = readPng(findPlot(plots, "Wave probes").path.string());
+  // one panel under a lane of 4 event types
+  const int lane = 30 + 4 * 16;
   ASSERT_EQ(img.width, 1200);
-  ASSERT_EQ(img.height, 480);
+  ASSERT_EQ(img.height, 480 + lane);
   // the plot area ends at 0.80 of the width; the key with its sample line lies beyond
   const int x_end = static_cast<int>(0.80 * img.width);
 
-  // the curve (first palette colour #1f77b4): mean row per column
+  // the curve in the probe's colour, as planned: mean row per column
+  const std::vector<PlotSpec> plan =
+      planPlots(readTimeSeries(dir / "timeseries.csv"), {{"probe.elevation", "m"}, {"box.x", "m"}});
+  const std::string colour = plan.back().colours.at(0);
+  const int r = hexByte(colour, 1), g = hexByte(colour, 3), b = hexByte(colour, 5);
   std::vector<double> mean_row(x_end, -1.0);
   int top = img.height, bottom = -1, left = img.width, right = -1;
   for (int x = 0; x < x_end; ++x) {
     double sum = 0.0;
     int n = 0;
     for (int y = 0; y < img.height; ++y) {
-      if (!near(img.pixel(x, y), 0x1f, 0x77, 0xb4)) continue;
+      if (!near(img.pixel(x, y), r, g, b)) continue;
       sum += y;
       ++n;
       top = std::min(top, y);
@@ -227,9 +287,10 @@ TEST(Plots, SineCurveAndEventLinesAreWhereTheyBelong) {
     }
     if (n > 0) mean_row[x] = sum / n;
   }
-  // autoscaled to the wave's range, the curve spans most of the plot area in both directions
+  // autoscaled to the wave's range, the curve spans most of the panel, below the lane
   EXPECT_GT(right - left, 0.6 * img.width);
-  EXPECT_GT(bottom - top, 0.5 * img.height);
+  EXPECT_GT(bottom - top, 0.5 * (img.height - lane));
+  EXPECT_GT(top, 34 + lane);
   // crossings of the mid row: the 4 zero crossings of the wave inside 0..10 s
   const double mid = 0.5 * (top + bottom);
   int crossings = 0, last_side = 0;
@@ -241,24 +302,43 @@ TEST(Plots, SineCurveAndEventLinesAreWhereTheyBelong) {
   }
   EXPECT_EQ(crossings, 4);
 
-  // event lines (#d62728): columns red over a large part of the height, merged into clusters
-  std::vector<double> lines;
-  int run_start = -1;
-  for (int x = 0; x <= x_end; ++x) {
-    int red = 0;
-    for (int y = 0; x < x_end && y < img.height; ++y) red += near(img.pixel(x, y), 0xd6, 0x27, 0x28);
-    const bool line = red > 0.4 * img.height;
-    if (line && run_start < 0) run_start = x;
-    if (!line && run_start >= 0) {
-      lines.push_back(0.5 * (run_start + x - 1));
-      run_start = -1;
+  // event markers (#d62728): all inside the lane, none over the panel
+  struct Mark {
+    double x = 0.0, y = 0.0;
+    int n = 0;
+  };
+  std::vector<Mark> marks;  // clusters of red pixels
+  int red_below_lane = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < x_end; ++x) {
+      if (!near(img.pixel(x, y), 0xd6, 0x27, 0x28)) continue;
+      if (y > 34 + lane) {
+        ++red_below_lane;
+        continue;
+      }
+      auto it = std::find_if(marks.begin(), marks.end(), [&](const Mark& m) {
+        return std::abs(m.x / m.n - x) < 8.0 && std::abs(m.y / m.n - y) < 8.0;
+      });
+      if (it == marks.end()) it = marks.insert(marks.end(), Mark{});
+      it->x += x;
+      it->y += y;
+      ++it->n;
     }
   }
-  // events at 2, 6 (two merged into one line) and 9 s; the one at 50 s is outside the series
-  ASSERT_EQ(lines.size(), 3u);
-  // the axis maps t linearly: from the lines at 2 s and 6 s, the one at 9 s follows
-  const double px_per_s = (lines[1] - lines[0]) / 4.0;
-  EXPECT_NEAR(lines[2], lines[1] + 3.0 * px_per_s, 2.0);  // 2 px: line width and antialiasing
+  EXPECT_EQ(red_below_lane, 0);
+  // events at 2 s (lift_off), 6 s (contact_start and slack, two rows) and 9 s (stopped); 50 s is outside the series
+  ASSERT_EQ(marks.size(), 4u);
+  std::sort(marks.begin(), marks.end(), [](const Mark& a, const Mark& c) { return a.x / a.n < c.x / c.n; });
+  const auto mx = [&](int i) { return marks[i].x / marks[i].n; };
+  const auto my = [&](int i) { return marks[i].y / marks[i].n; };
+  EXPECT_NEAR(mx(1), mx(2), 2.0);  // the two at 6 s, one above the other
+  EXPECT_GT(std::abs(my(1) - my(2)), 10.0);
+  // rows in order of first occurrence: lift_off at the top, stopped at the bottom
+  EXPECT_LT(my(0), std::min(my(1), my(2)));
+  EXPECT_GT(my(3), std::max(my(1), my(2)));
+  // the axis maps t linearly: from the markers at 2 s and 6 s, the one at 9 s follows
+  const double px_per_s = (mx(1) - mx(0)) / 4.0;
+  EXPECT_NEAR(mx(3), mx(1) + 3.0 * px_per_s, 2.0);  // 2 px: marker size and antialiasing
   fs::remove_all(dir);
 }
 

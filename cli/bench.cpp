@@ -161,6 +161,17 @@ void renderBenchmark() {
   const scene::SceneDef def = scene::loadScene(scene::resolveScene(scene::kDefaultScene));
   auto sim = scene::buildSimulation(def);
   sim->finalize();
+  // the frames as a run records them: poses, wires and slings, each crane's slew and luff
+  const render::RunLook look = scene::runLook(def);
+  std::vector<std::array<const Channel*, 2>> crane_angles;
+  for (const render::CraneLook& c : look.cranes) {
+    std::array<const Channel*, 2> a{nullptr, nullptr};
+    for (const Channel& ch : sim->channels().all()) {
+      if (ch.name == c.name + ".slew") a[0] = &ch;
+      if (ch.name == c.name + ".luff") a[1] = &ch;
+    }
+    if (a[0] && a[1]) crane_angles.push_back(a);
+  }
   std::vector<render::FrameRecord> frames;
   for (int n = 0; n < 90; ++n) {
     for (int k = 0; k < 3; ++k) sim->step();
@@ -168,6 +179,9 @@ void renderBenchmark() {
     f.t = sim->time();
     for (int i = 0; i < sim->world().bodyCount(); ++i) f.X_WB.push_back(render::recordedPose(sim->world().X_WB(BodyId{i})));
     f.labels = {"t = " + std::to_string(f.t) + " s"};
+    f.lines = sim->lines();
+    if (crane_angles.size() == look.cranes.size())
+      for (const auto& a : crane_angles) f.cranes.push_back({a[0]->read(), a[1]->read()});
     frames.push_back(std::move(f));
   }
   render::VideoDef v = def.video;
@@ -178,7 +192,7 @@ void renderBenchmark() {
   for (const bool encode : {false, true}) {
     // without an encoder the frames are rendered and dropped
     v.ffmpeg = encode ? def.video.ffmpeg : "/nonexistent/ffmpeg";
-    render::RunVideo video(v, scene::runLook(def), def.simulation.dt, tmp, false);
+    render::RunVideo video(v, look, def.simulation.dt, tmp, false);
     const auto t0 = std::chrono::steady_clock::now();
     for (const auto& f : frames) video.frame(f);
     const std::string problem = video.finish();

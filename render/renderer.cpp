@@ -530,6 +530,8 @@ void Renderer::Impl::draw(const RenderScene& scene, Image& image) {
     gl.glUniform1f(uniform(surface_program, "u_specular"),
                    static_cast<float>(scene.light.specular));
     setTint(surface_program);
+    set3(surface_program, "u_zenith", scene.sky.zenith);
+    set3(surface_program, "u_horizon", scene.sky.horizon);
     gl.glBindVertexArray(surface_vao);
     gl.glBindBuffer(GL_ARRAY_BUFFER, surface_vbo);
     gl.glBufferData(GL_ARRAY_BUFFER,

@@ -97,6 +97,7 @@ struct RenderScene {
   SeaSurface sea;
   Seabed seabed;
   std::vector<MeshItem> meshes;
+  std::vector<std::shared_ptr<const TriMesh>> frame_meshes;  // meshes made for this frame (a crane at its angles)
   std::vector<Polyline> lines;
   std::vector<Marker> markers;
   std::vector<TextLabel> labels;

@@ -18,6 +18,9 @@ Marker contactMarker(const Vec3& p, double force) {
   return Marker{p, 0.4 + 1.6 * level, Vec3(1.0, 1.0 - level, 0.1)};
 }
 
+// cranes in the usual safety orange
+const Vec3 kCraneColour(0.93, 0.45, 0.08);
+
 std::string stillName(double t) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "still_%08.2f.png", t);
@@ -119,6 +122,14 @@ RenderScene RunVideo::buildScene(const FrameRecord& f) const {
   }
   for (std::size_t i = 0; i < f.X_WB.size(); ++i)
     scene.meshes.push_back(MeshItem{&look_.bodies[i].mesh_B, f.X_WB[i], look_.bodies[i].colour, 1.0});
+  // cranes from their kinematics at this frame's slew and luff, on their vessels
+  for (std::size_t i = 0; i < look_.cranes.size() && i < f.cranes.size(); ++i) {
+    const CraneLook& c = look_.cranes[i];
+    const Pose X_WV = c.vessel >= 0 && c.vessel < static_cast<int>(f.X_WB.size()) ? f.X_WB[c.vessel] : Pose::Identity();
+    auto mesh = std::make_shared<const TriMesh>(craneMesh(c, f.cranes[i][0], f.cranes[i][1]));
+    scene.meshes.push_back(MeshItem{mesh.get(), X_WV, kCraneColour, 1.0});
+    scene.frame_meshes.push_back(std::move(mesh));
+  }
   for (const auto& [p, force] : f.contacts) scene.markers.push_back(contactMarker(p, force));
   for (const auto& line : f.lines)
     if (line.size() >= 2) scene.lines.push_back(Polyline{line, Vec3(0.12, 0.12, 0.12), 2.0});
@@ -180,6 +191,7 @@ void writeFrameRecord(std::ostream& out, const FrameRecord& f) {
     lines.push_back(std::move(pts));
   }
   j["lines"] = std::move(lines);
+  if (!f.cranes.empty()) j["cranes"] = f.cranes;
   j["still"] = f.still;
   out << j.dump() << '\n';
   out.flush();
@@ -211,6 +223,8 @@ std::vector<FrameRecord> readFrames(const std::filesystem::path& run_dir) {
         for (const auto& p : polyline) pts.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
         f.lines.push_back(std::move(pts));
       }
+      // recordings made before cranes were drawn have none
+      if (j.contains("cranes")) f.cranes = j.at("cranes").get<std::vector<std::array<double, 2>>>();
       f.still = j.at("still").get<bool>();
       frames.push_back(std::move(f));
     } catch (const std::exception& e) {

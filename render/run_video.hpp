@@ -7,6 +7,7 @@
 // Rendering is optional: without an OpenGL context, a font or ffmpeg the run goes on, and
 // problem() says what could not be rendered.
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "engine/tri_mesh.hpp"
 #include "hydro/waves.hpp"
 #include "render/camera.hpp"
+#include "render/shapes.hpp"
 
 namespace moonpool::render {
 
@@ -62,12 +64,14 @@ struct FrameRecord {
   std::vector<std::string> labels;            // overlay lines
   std::vector<std::pair<Vec3, double>> contacts;  // contact points [m] and normal force [N]
   std::vector<std::vector<Vec3>> lines;       // wires, slings, mooring lines in W [m]
+  std::vector<std::array<double, 2>> cranes;  // per RunLook crane: slew, luff [rad]
   bool still = false;                         // write a PNG of this frame
 };
 
 // The geometry and sea a run's frames are drawn from.
 struct RunLook {
   std::vector<BodyLook> bodies;
+  std::vector<CraneLook> cranes;                  // drawn at each frame's slew and luff
   std::shared_ptr<const hydro::WaveField> waves;  // null: no water
   double water_depth = std::numeric_limits<double>::infinity();
   std::string scene_name;

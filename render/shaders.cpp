@@ -44,6 +44,12 @@ out vec4 frag;
 void main() {
   // world direction of this pixel's ray; its z is the sine of the elevation
   vec3 d = normalize(u_R_WC * vec3(v_ndc * u_tan_half, -1.0));
+  // an eye under the surface sees water all round: the deep-water colour, as the fog of every
+  // underwater path ends in it (the surface above is drawn over this from below)
+  if (u_eye_z < 0.0 && d.z >= 0.0) {
+    frag = vec4(u_deep, 1.0);
+    return;
+  }
   if (d.z >= 0.0) {
     frag = vec4(mix(u_horizon, u_zenith, sqrt(d.z)), 1.0);
     return;
@@ -84,6 +90,8 @@ uniform vec3 u_to_sun;     // unit vector towards the sun, world axes
 uniform vec3 u_sun;        // sun colour
 uniform float u_ambient;
 uniform float u_specular;
+uniform vec3 u_zenith;     // sky colours, for the sea's reflection
+uniform vec3 u_horizon;
 out vec4 frag;
 void main() {
   vec3 n = normalize(v_n);
@@ -99,11 +107,19 @@ void main() {
   float spec = u_specular * pow(max(dot(n, h), 0.0), u_mode == 1 ? 96.0 : 32.0);
   vec3 c = v_c.rgb * (u_ambient + diffuse * u_sun) + spec * u_sun;
   if (u_mode == 1) {
-    // schlick fresnel: water is more opaque at grazing views
+    // the sea, shaded from the wave field's normals: schlick fresnel f weighs the sky reflected
+    // about the normal against the lit water body, water is more opaque at grazing views, and
+    // the sun's glint is a narrow lobe of the reflected ray around the sun
     float m = 1.0 - max(dot(n, to_eye), 0.0);
     float m2 = m * m;
     float f = 0.02 + 0.98 * m2 * m2 * m;
-    frag = vec4(c, mix(v_c.a, 1.0, f));
+    vec3 r = reflect(-to_eye, n);
+    vec3 sky = mix(u_horizon, u_zenith, sqrt(max(r.z, 0.0)));
+    vec3 body = v_c.rgb * (u_ambient + diffuse * u_sun);
+    float glint = 8.0 * u_specular * pow(max(dot(r, u_to_sun), 0.0), 600.0);
+    vec3 sea = mix(body, sky, f) + glint * u_sun;
+    if (u_eye_z < 0.0) sea = waterTint(body, v_p);  // seen from below: the water body in the fog
+    frag = vec4(sea, min(mix(v_c.a, 1.0, f) + glint, 1.0));
     return;
   }
   frag = vec4(waterTint(c, v_p), v_c.a);

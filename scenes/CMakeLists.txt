@@ -4,6 +4,7 @@ add_library(moonpool_scenes
   reader.cpp
   scene.cpp
   environment.cpp
+  visual.cpp
   mating.cpp
   mooring.cpp
   operations.cpp

@@ -36,6 +36,8 @@ bodies:
     position: [0, 60.5, 11.863]
     friction: 0.6
     colour: [0.95, 0.75, 0.15]
+    # drawn as what it is: four legs along its length, X-braced in four bays
+    visual: {kind: lattice, bays: 4}
   - name: hook
     mass_t: 50
     shapes: [{type: sphere, radius: 1.5}]

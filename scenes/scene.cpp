@@ -16,6 +16,7 @@
 #include "scenes/mooring.hpp"
 #include "scenes/positioning.hpp"
 #include "scenes/reader.hpp"
+#include "scenes/visual.hpp"
 #include "scenes/wind.hpp"
 
 namespace moonpool::scene {
@@ -101,6 +102,7 @@ BodyDef readBody(Reader& r) {
   r.node("wind_loads");
   r.node("current_loads");
   r.node("colour");  // read by loadScene for rendering
+  r.node("visual");  // read by loadScene for rendering
   b.friction = r.number("friction", b.friction);
   b.restitution = r.number("restitution", b.restitution);
   r.finish();
@@ -236,6 +238,12 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     const Vec3 colour = b.vec3("colour", fallback);
     b.require("colour", colour.minCoeff() >= 0.0 && colour.maxCoeff() <= 1.0, "[r, g, b] in [0, 1]");
     def.colours.push_back(colour);
+    std::optional<render::VisualDef> visual;
+    if (b.has("visual")) {
+      Reader v = b.map("visual");
+      visual = readVisual(v);
+    }
+    def.visuals.push_back(std::move(visual));
     std::optional<DatabaseLink> link;
     if (b.has("hydro")) {
       Reader h = b.map("hydro");
@@ -310,9 +318,19 @@ render::RunLook runLook(const SceneDef& def) {
     render::BodyLook b;
     b.name = def.bodies[i].name;
     for (const ShapeDef& s : def.bodies[i].shapes) append(b.mesh_B, s.meshB());
+    if (i < def.visuals.size() && def.visuals[i]) b.mesh_B = render::visualMesh(*def.visuals[i], b.mesh_B);
     b.colour = def.colours[i];
     b.is_static = def.bodies[i].kind == BodyKind::Static;
     look.bodies.push_back(std::move(b));
+  }
+  if (def.lifting) {
+    // each crane on its vessel, drawn at the slew and luff every frame records
+    for (const crane::CraneDef& c : def.lifting->cranes) {
+      render::CraneLook l{c.name, -1, c.p_VP, c.tower_height, c.boom_length};
+      for (std::size_t i = 0; i < def.bodies.size(); ++i)
+        if (def.bodies[i].name == c.vessel) l.vessel = static_cast<int>(i);
+      look.cranes.push_back(std::move(l));
+    }
   }
   if (def.ocean) {
     // the same components the physics draws from the same seed

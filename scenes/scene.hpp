@@ -37,6 +37,7 @@ struct SceneDef {
   std::vector<std::optional<hydro::HydroBodyDef>> hydro;  // per body, parallel to bodies
   std::vector<std::optional<DatabaseLink>> databases;    // per body
   std::vector<Vec3> colours;                              // per body, for rendering
+  std::vector<std::optional<render::VisualDef>> visuals;  // per body: what the video draws instead of its shapes
   render::VideoDef video;
   std::optional<crane::LiftingGearDef> lifting;
   std::optional<crane::CouplingsDef> couplings;  // cones, grippers, bumpers, arms, springs, fastenings

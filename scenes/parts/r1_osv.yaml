@@ -7,6 +7,8 @@ mass_t: 14973
 cog: [0, 0, 4.0]
 radii_of_gyration: [15.4, 20.75, 21.6]
 shapes: [{type: box, size: [83, 44, 6.4], position: [0, 0, -0.8]}]
+# drawn as a full-bodied hull in that box (the video only; the physics keeps the box)
+visual: {kind: ship, draft: 4, block_coefficient: 0.9}
 # assumed: dynamic positioning holds station and heading, and the ballast system keeps her upright
 # while the load comes on (no ballast model yet), so surge, sway, roll and yaw are held
 locked: [x, y, rx, rz]

@@ -119,7 +119,7 @@ TEST(Renderer, SeabedSeenThroughWaterFadesWithPathLength) {
   EXPECT_GT(checked, 200);
 }
 
-TEST(Renderer, FlatSeaBlendsWithFresnelOpacity) {
+TEST(Renderer, FlatSeaReflectsTheSkyAndBlendsWithFresnelOpacity) {
   MOONPOOL_MAKE_RENDERER_OR_SKIP(r);
   RenderScene s = levelView();
   s.camera.p_WT = Eigen::Vector3d(30.0, 0.0, 0.0);
@@ -140,15 +140,51 @@ TEST(Renderer, FlatSeaBlendsWithFresnelOpacity) {
       const Eigen::Vector3d d = pixelRay(s.camera, kW, kH, x, y);
       // only rays meeting the water well inside the grid and the far plane
       if (d.z() > -0.05) continue;
-      // schlick fresnel with cos = n . to_eye = -d_z, then "over" compositing on deep water
+      // schlick fresnel with cos = n . to_eye = -d_z weighs the sky reflected about the level
+      // surface (elevation -d_z) against the lit water, then "over" compositing on deep water
       const double f = 0.02 + 0.98 * std::pow(1.0 + d.z(), 5.0);
       const double alpha = s.sea.opacity + f * (1.0 - s.sea.opacity);
-      const Eigen::Vector3d expected = alpha * lit + (1.0 - alpha) * s.sea.deep_colour;
+      const Eigen::Vector3d sky = s.sky.horizon + std::sqrt(-d.z()) * (s.sky.zenith - s.sky.horizon);
+      const Eigen::Vector3d surface = (1.0 - f) * lit + f * sky;
+      const Eigen::Vector3d expected = alpha * surface + (1.0 - alpha) * s.sea.deep_colour;
       ASSERT_LE(maxChannelDiff(img.pixel(x, y), expected), kColourTol) << x << "," << y;
       ++checked;
     }
   }
   EXPECT_GT(checked, 300);
+}
+
+// Under the surface: water all round in the deep-water colour (no sky), and a body fading
+// towards it with its distance, 1 - exp(-L / visibility).
+TEST(Renderer, UnderwaterEyeSeesWaterColourAndFog) {
+  MOONPOOL_MAKE_RENDERER_OR_SKIP(r);
+  RenderScene s = levelView();
+  s.camera.p_WC = Eigen::Vector3d(0.0, 0.0, -5.0);
+  s.camera.p_WT = Eigen::Vector3d(100.0, 0.0, -5.0);
+  s.light.specular = 0.0;
+  s.sea.visibility = 20.0;
+  const TriMesh box = makeBox(Eigen::Vector3d(4.0, 4.0, 4.0));
+  s.meshes.push_back(MeshItem{&box, Eigen::Isometry3d(Eigen::Translation3d(20.0, 0.0, -5.0)),
+                              Eigen::Vector3d(0.9, 0.9, 0.2), 1.0});
+  const Image img = r->render(s);
+  int water = 0;
+  for (int y = 0; y < kH; y += 5) {
+    for (int x = 0; x < kW; x += 7) {
+      const Eigen::Vector3d d = pixelRay(s.camera, kW, kH, x, y);
+      // rays that miss the box (its face spans |y|, |z + 5| < 2 at x = 18): water up and down
+      const Eigen::Vector3d hit = d * (18.0 / d.x());
+      if (d.x() > 0.0 && std::abs(hit.y()) < 2.5 && std::abs(hit.z()) < 2.5) continue;
+      ASSERT_LE(maxChannelDiff(img.pixel(x, y), s.sea.deep_colour), kColourTol) << x << "," << y;
+      ++water;
+    }
+  }
+  EXPECT_GT(water, 500);
+  // the face towards the eye (normal -x, away from the sun: ambient only) 18 m off along the axis
+  const Eigen::Vector3d lit = s.light.ambient * Eigen::Vector3d(0.9, 0.9, 0.2);
+  const int cx = kW / 2, cy = kH / 2;
+  const Eigen::Vector3d d = pixelRay(s.camera, kW, kH, cx, cy);
+  const double keep = std::exp(-(18.0 / d.x()) / s.sea.visibility);
+  EXPECT_LE(maxChannelDiff(img.pixel(cx, cy), keep * lit + (1.0 - keep) * s.sea.deep_colour), kColourTol);
 }
 
 // convex hull (andrew's monotone chain) of projected points, counter-clockwise in (x, y)

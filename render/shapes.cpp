@@ -88,10 +88,11 @@ TriMesh latticeMesh(const VisualDef& def, const Vec3& lo, const Vec3& hi) {
   const double leg_d = def.leg_diameter > 0.0 ? def.leg_diameter : 0.08 * narrow;
   const double brace_d = def.brace_diameter > 0.0 ? def.brace_diameter : 0.5 * leg_d;
   const int bays = def.bays > 0 ? def.bays : std::max(1, static_cast<int>(std::lround(size[axis] / narrow)));
-  // corner k of the cross-section at station s (0..1 along the axis), the legs inset by their radius
-  const auto corner = [&](int k, double s) {
+  // corner k of the cross-section at station s (0..1 along the axis), the legs inset by their
+  // radius; braces (inset > 0) stop short of the ends by their radius so nothing leaves the box
+  const auto corner = [&](int k, double s, double inset = 0.0) {
     Vec3 p = lo;
-    p[axis] = lo[axis] + s * size[axis];
+    p[axis] = lo[axis] + inset + s * (size[axis] - 2.0 * inset);
     p[u] = (k == 1 || k == 2) ? hi[u] - 0.5 * leg_d : lo[u] + 0.5 * leg_d;
     p[v] = (k >= 2) ? hi[v] - 0.5 * leg_d : lo[v] + 0.5 * leg_d;
     return p;
@@ -100,14 +101,16 @@ TriMesh latticeMesh(const VisualDef& def, const Vec3& lo, const Vec3& hi) {
   for (int k = 0; k < 4; ++k) append(mesh, cylinderMesh(corner(k, 0.0), corner(k, 1.0), 0.5 * leg_d, 12));
   for (int b = 0; b <= bays; ++b) {
     const double s = static_cast<double>(b) / bays;
-    for (int k = 0; k < 4; ++k) append(mesh, cylinderMesh(corner(k, s), corner((k + 1) % 4, s), 0.5 * brace_d, 8));
+    for (int k = 0; k < 4; ++k)
+      append(mesh, cylinderMesh(corner(k, s, 0.5 * brace_d), corner((k + 1) % 4, s, 0.5 * brace_d), 0.5 * brace_d, 8));
   }
   for (int b = 0; b < bays; ++b) {
     const double s0 = static_cast<double>(b) / bays, s1 = static_cast<double>(b + 1) / bays;
     for (int k = 0; k < 4; ++k) {
       const int n = (k + 1) % 4;
-      append(mesh, cylinderMesh(corner(k, s0), corner(n, s1), 0.5 * brace_d, 8));
-      append(mesh, cylinderMesh(corner(n, s0), corner(k, s1), 0.5 * brace_d, 8));
+      const double r = 0.5 * brace_d;
+      append(mesh, cylinderMesh(corner(k, s0, r), corner(n, s1, r), r, 8));
+      append(mesh, cylinderMesh(corner(n, s0, r), corner(k, s1, r), r, 8));
     }
   }
   return mesh;

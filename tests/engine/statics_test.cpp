@@ -268,9 +268,29 @@ TEST(Statics, R1StartsAtRestWithTheJacketOnTheBarge) {
   // the run starts without a touch-down: no contact_start, no penetration beyond the placement
   auto sim = buildSimulation(def);
   sim->finalize();
-  const std::vector<Event> events = stepEvents(*sim, 200);
+  double min_clearance = INFINITY;
+  std::vector<Event> events;
+  for (int i = 0; i < 200; ++i) {
+    for (Event& e : stepEvents(*sim, 1)) events.push_back(std::move(e));
+    min_clearance = std::min(min_clearance, channel(*sim, "clearance.jacket.barge"));
+  }
   EXPECT_EQ(countOf(events, "contact_start"), 0);
-  EXPECT_GT(channel(*sim, "clearance.jacket.barge"), -1e-3);
+  EXPECT_GT(min_clearance, -1e-3);
+  std::printf("R1 with statics: %d contact_start in 2 s, min clearance %.3g m\n", countOf(events, "contact_start"), min_clearance);
+
+  // without it the jacket drops its 2 mm onto the deck: the start-up artefact statics removes
+  auto off = buildSimulation(loadScene(resolveScene("r1_lift_off"), {"simulation.statics=off"}));
+  off->finalize();
+  double min_off = INFINITY;
+  std::vector<Event> events_off;
+  for (int i = 0; i < 200; ++i) {
+    for (Event& e : stepEvents(*off, 1)) events_off.push_back(std::move(e));
+    min_off = std::min(min_off, channel(*off, "clearance.jacket.barge"));
+  }
+  ASSERT_GE(countOf(events_off, "contact_start"), 1);
+  const Event& touch = *std::find_if(events_off.begin(), events_off.end(), [](const Event& e) { return e.type == "contact_start"; });
+  std::printf("R1 without statics: %d contact_start in 2 s, the first at %.3g s at %.3g m/s, min clearance %.3g m\n",
+              countOf(events_off, "contact_start"), touch.t, touch.values.front().second, min_off);
 }
 
 TEST(Statics, R3StartsAtRest) {

@@ -29,6 +29,8 @@ void namesOf(const Node* list, const std::string& key, std::vector<std::string>&
 
 void check(const Node& value, const std::string& path, const std::vector<std::string>& names, const std::string& what) {
   if (value.kind != Node::Kind::Scalar || value.scalar.empty()) return;  // shapes are the readers' business
+  // an action on gear the scene lacks altogether gets the reader's "add lifting:" instead
+  if (names.empty() && what != "body") return;
   if (std::find(names.begin(), names.end(), value.scalar) != names.end()) return;
   const std::string near = closestMatch(value.scalar, names);
   throw Error(value.origin.str() + ": " + path + ": no " + what + " named '" + value.scalar + "'" +

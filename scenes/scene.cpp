@@ -253,6 +253,8 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
       def.flow_loads.push_back(std::move(l));
     def.bodies.push_back(std::move(body));
   }
+  // names of bodies, cranes, wires, couplings and vessels, at the line they are written
+  checkReferences(root);
   if (r.has("lifting")) {
     Reader l = r.map("lifting");
     def.lifting = readLifting(l);
@@ -300,7 +302,6 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
     def.video = readVideo(v, def.bodies);
   }
   r.finish();
-  checkReferences(root);
   def.channel_references = channelReferences(root);
   return def;
 }

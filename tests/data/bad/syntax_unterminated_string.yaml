@@ -1,2 +1,0 @@
-name: "never ends
-simulation: {dt: 0.01}

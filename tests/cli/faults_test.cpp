@@ -229,9 +229,7 @@ TEST(Faults, FfmpegDyingMidVideoKeepsTheResultsAndSaysSo) {
   EXPECT_EQ(wholeRows(run / "timeseries.csv"), 41);
   // what a replay needs stays: `moonpool render` can make the video later
   EXPECT_TRUE(fs::exists(run / "replay" / "run.json"));
-  bool still = false;
-  for (const auto& e : fs::directory_iterator(run)) still |= e.path().filename().string().rfind("still_", 0) == 0;
-  EXPECT_TRUE(still);
+  EXPECT_TRUE(fs::exists(run / "report.html"));
 }
 
 TEST(Faults, CtrlCStopsCleanlyKeepingWholeRows) {

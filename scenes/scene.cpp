@@ -265,6 +265,8 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
       def.flow_loads.push_back(std::move(l));
     def.bodies.push_back(std::move(body));
   }
+  // names of bodies, cranes, wires, couplings and vessels, at the line they are written
+  checkReferences(root);
   if (r.has("lifting")) {
     Reader l = r.map("lifting");
     def.lifting = readLifting(l);
@@ -315,7 +317,6 @@ SceneDef loadScene(const std::filesystem::path& file, const std::vector<std::str
   const bool floats = std::any_of(def.hydro.begin(), def.hydro.end(), [](const auto& h) { return h.has_value(); });
   def.statics = statics.empty() ? floats || def.lifting || def.mooring : statics == "on";
   r.finish();
-  checkReferences(root);
   def.channel_references = channelReferences(root);
   return def;
 }

@@ -41,6 +41,7 @@ add_subdirectory(crane)
 add_subdirectory(station)
 add_subdirectory(render)
 add_subdirectory(scenes)
+add_subdirectory(study)
 add_subdirectory(cli)
 
 if(MOONPOOL_BUILD_TESTS)

@@ -4,7 +4,8 @@ add_executable(moonpool
   hydro_command.cpp
   hydro_solve.cpp
   progress.cpp
-  run.cpp)
-target_link_libraries(moonpool PRIVATE moonpool_scenes CLI11::CLI11)
+  run.cpp
+  study.cpp)
+target_link_libraries(moonpool PRIVATE moonpool_scenes moonpool_study CLI11::CLI11)
 moonpool_warnings(moonpool)
 target_compile_definitions(moonpool PRIVATE MOONPOOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 #include "cli/bench.hpp"
+#include "cli/study.hpp"
 
 #include <unistd.h>
 
@@ -300,6 +301,7 @@ int bench(const std::filesystem::path& database) {
   radiationBenchmark(database);
   panelMethodBenchmark();
   renderBenchmark();
+  studyBenchmark();
   return 0;
 }
 

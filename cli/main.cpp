@@ -11,8 +11,10 @@
 #include "cli/hydro_command.hpp"
 #include "cli/hydro_solve.hpp"
 #include "cli/run.hpp"
+#include "cli/study.hpp"
 #include "engine/error.hpp"
 #include "scenes/catalog.hpp"
+#include "study/study_def.hpp"
 
 int main(int argc, char** argv) {
   using namespace moonpool;
@@ -56,10 +58,24 @@ int main(int argc, char** argv) {
   std::string check_scene;
   std::vector<std::string> check_set;
   auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");
-  check_cmd->add_option("scene", check_scene, "scene file, or the name of a built-in scene")->required();
+  check_cmd->add_option("scene", check_scene, "scene or study file, or the name of a built-in scene")->required();
   check_cmd->add_option("--set", check_set, "override a scene key");
 
   auto* scenes_cmd = app.add_subcommand("scenes", "list the built-in scenes");
+
+  cli::StudyRequest study_req;
+  std::string study_out, status_dir, collect_dir;
+  auto* study_cmd = app.add_subcommand("study", "run a study: a batch of cases over scene parameters (docs/studies.md)");
+  study_cmd->add_option("study", study_req.study, "study file, or the name of a built-in study");
+  study_cmd->add_option("--out", study_out, "study folder (default studies/<study>/); a second run resumes there");
+  study_cmd->add_option("--jobs", study_req.jobs, "cases at once (default: the number of cores)");
+  study_cmd->add_option("--set", study_req.overrides, "override a key of every case's scene");
+  study_cmd->add_option("--only", study_req.only, "run only this case (its id or a prefix of it)");
+  auto* status_cmd = study_cmd->add_subcommand("status", "what is done, running, failed and left in a study folder");
+  status_cmd->add_option("dir", status_dir, "the study folder")->required();
+  auto* collect_cmd = study_cmd->add_subcommand("collect", "write a study folder's results again from its cases");
+  collect_cmd->add_option("dir", collect_dir, "the study folder")->required();
+  auto* studies_cmd = app.add_subcommand("studies", "list the built-in studies");
 
   cli::InspectRequest inspect;
   std::string inspect_file, inspect_csv;
@@ -100,7 +116,18 @@ int main(int argc, char** argv) {
       if (!demo_out.empty()) demo.out = demo_out;
       return cli::runScene(demo);
     }
-    if (*check_cmd) return cli::checkScene(check_scene, check_set);
+    if (*check_cmd) {
+      if (study::isStudyFile(check_scene)) return cli::checkStudy(check_scene, check_set);
+      return cli::checkScene(check_scene, check_set);
+    }
+    if (*status_cmd) return cli::studyStatus(status_dir);
+    if (*collect_cmd) return cli::collectStudy(collect_dir);
+    if (*study_cmd) {
+      if (study_req.study.empty()) throw Error("study: name a study file or a built-in study (moonpool studies)");
+      if (!study_out.empty()) study_req.out = study_out;
+      return cli::runStudy(study_req);
+    }
+    if (*studies_cmd) return cli::listStudies();
     if (*scenes_cmd) return cli::listScenes();
     if (*inspect_cmd) {
       inspect.file = inspect_file;

@@ -1,0 +1,280 @@
+#include "cli/study.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include "engine/error.hpp"
+#include "render/video_writer.hpp"
+#include "scenes/catalog.hpp"
+#include "scenes/scene.hpp"
+#include "study/catalog.hpp"
+#include "study/plan.hpp"
+#include "study/report.hpp"
+#include "study/runner.hpp"
+#include "study/store.hpp"
+
+namespace moonpool::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onStudySignal(int) { g_stop.store(true); }
+
+std::filesystem::path selfExe() {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) throw Error("cannot find the moonpool program (/proc/self/exe)");
+  self[n] = '\0';
+  return self;
+}
+
+std::string clock(double s) {
+  const long t = static_cast<long>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+// cases done / failed / left with elapsed time and time to go: a live line on a terminal, a
+// plain line every 10 s otherwise
+class StudyProgress {
+ public:
+  StudyProgress(std::string name, int already) : name_(std::move(name)), already_(already), tty_(isatty(2)) {}
+  void update(int done, int failed, int running, int left) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (!tty_ && wall - last_ < 10.0) return;
+    last_ = wall;
+    const int ran = done - already_ + failed;
+    std::string eta = "?";
+    if (ran > 0) eta = clock(wall / ran * (left + running));
+    std::fprintf(stderr, "%sstudy %s: %d done, %d failed, %d running, %d left, %s elapsed, %s to go%s",
+                 tty_ ? "\r" : "", name_.c_str(), done, failed, running, left, clock(wall).c_str(), eta.c_str(),
+                 tty_ ? "\033[K" : "\n");
+    shown_ = true;
+  }
+  void finish() {
+    if (tty_ && shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::string name_;
+  int already_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double last_ = 0.0;
+  bool shown_ = false;
+};
+
+std::vector<study::CaseResult> recorded(const std::filesystem::path& dir, const std::vector<study::CaseDef>& cases) {
+  std::vector<study::CaseResult> out;
+  for (const study::CaseDef& c : cases) out.push_back(study::readResult(dir, c));
+  return out;
+}
+
+// the results files and report, and the published figures beside ours on stdout
+void collect(const study::StudyDef& def, const std::vector<study::CaseDef>& cases,
+             const std::vector<study::CaseResult>& results, const std::filesystem::path& dir) {
+  study::writeResults(def, cases, results, dir);
+  const auto report = study::writeReport(def, cases, results, dir);
+  const auto cells = study::aggregate(cases, results);
+  const auto comparisons = study::compare(def, cells);
+  if (!comparisons.empty()) {
+    std::printf("%-22s %-5s %-28s %12s %12s %7s  %s\n", "metric", "stat", "cell", "published", "ours", "ratio",
+                "source");
+    for (const study::Comparison& c : comparisons)
+      std::printf("%-22s %-5s %-28s %12.4g %12.4g %7.3f  %s\n", c.ref->metric.c_str(), c.ref->statistic.c_str(),
+                  c.cell.empty() ? "(no such cell)" : c.cell.c_str(), c.ref->value, c.ours, c.ratio,
+                  c.ref->source.c_str());
+  }
+  std::printf("results: %s\n  database: %s\n  table:    %s\n  tables:   %s\n  report:   %s\n", dir.c_str(),
+              (dir / "study.sqlite").c_str(), (dir / "results.csv").c_str(), (dir / "tables").c_str(),
+              report.path.c_str());
+  if (!report.plot_error.empty()) std::printf("  plots:    none: %s\n", report.plot_error.c_str());
+}
+
+int exitCode(const std::vector<study::CaseResult>& results, bool interrupted) {
+  int failed = 0, completed = 0;
+  for (const auto& r : results) {
+    failed += r.status == "failed";
+    completed += r.status == "completed";
+  }
+  std::printf("%d of %zu cases completed, %d failed\n", completed, results.size(), failed);
+  for (const auto& r : results)
+    if (r.status == "failed") std::printf("  failed %s: %s\n", r.id.c_str(), r.reason.c_str());
+  if (interrupted) return 130;
+  return failed ? 2 : 0;
+}
+
+}  // namespace
+
+int runStudy(const StudyRequest& req) {
+  const auto file = study::resolveStudy(req.study);
+  const study::StudyDef def = study::loadStudy(file, req.overrides);
+  std::vector<study::CaseDef> cases = study::expandCases(def);
+  if (!req.only.empty()) {
+    std::vector<study::CaseDef> picked;
+    for (const std::string& o : req.only) {
+      const auto before = picked.size();
+      for (const study::CaseDef& c : cases)
+        if (c.id.rfind(o, 0) == 0) picked.push_back(c);
+      if (picked.size() == before) throw Error("--only " + o + ": no case of " + def.name + " has that id");
+    }
+    cases = std::move(picked);
+  }
+  const std::filesystem::path dir = req.out.value_or(std::filesystem::path("studies") / def.name);
+  study::StudyLock lock(dir);
+  study::writePlan(dir, {file, req.overrides, cases});
+
+  study::RunnerOptions opt;
+  opt.program = selfExe();
+  opt.jobs = req.jobs > 0 ? req.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.case_timeout = def.case_timeout;
+  opt.keep_timeseries = def.keep_timeseries;
+  opt.metrics = def.metrics;
+  opt.criteria = def.criteria;
+  opt.stop = &g_stop;
+  int already = 0;
+  for (const auto& r : recorded(dir, cases)) already += r.status == "completed";
+  std::fprintf(stderr, "study %s (%s): %zu cases (%d done already) on %d jobs into %s\n", def.name.c_str(),
+               file.c_str(), cases.size(), already, opt.jobs, dir.c_str());
+  StudyProgress progress(def.name, already);
+  opt.on_tick = [&](int done, int failed, int running, int left) { progress.update(done, failed, running, left); };
+
+  std::signal(SIGINT, onStudySignal);
+  std::signal(SIGTERM, onStudySignal);
+  const std::vector<study::CaseResult> results = study::runCases(cases, dir, opt);
+  progress.finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  // what is on disk: interrupted cases count as not run
+  collect(def, cases, recorded(dir, cases), dir);
+  return exitCode(results, g_stop.load());
+}
+
+int collectStudy(const std::filesystem::path& dir) {
+  study::StudyLock lock(dir, true);
+  const study::Plan plan = study::readPlan(dir);
+  const study::StudyDef def = study::loadStudy(plan.study_file, plan.sets);
+  const auto results = recorded(dir, plan.cases);
+  collect(def, plan.cases, results, dir);
+  return exitCode(results, false);
+}
+
+int studyStatus(const std::filesystem::path& dir) {
+  const study::Plan plan = study::readPlan(dir);
+  const bool busy = study::StudyLock::busy(dir);
+  int completed = 0, failed = 0, running = 0, left = 0;
+  double wall = 0.0;
+  std::vector<std::string> failures, in_flight;
+  for (const study::CaseDef& c : plan.cases) {
+    const study::CaseResult r = study::readResult(dir, c);
+    if (r.status == "completed") {
+      ++completed;
+      wall += r.wall_time_s;
+    } else if (r.status == "failed") {
+      ++failed;
+      failures.push_back(c.id + " (" + c.cell + "): " + r.reason);
+    } else if (busy && std::filesystem::exists(study::caseDir(dir, c.id) / "case.json")) {
+      ++running;
+      in_flight.push_back(c.id + " (" + c.cell + ")");
+    } else {
+      ++left;
+    }
+  }
+  std::printf("%s: %zu cases: %d completed, %d failed, %d running, %d left%s\n", dir.c_str(), plan.cases.size(),
+              completed, failed, running, left, busy ? "" : " (no study is running here)");
+  if (completed) std::printf("  completed cases took %.1f s of wall time each on average\n", wall / completed);
+  for (const auto& f : failures) std::printf("  failed %s\n", f.c_str());
+  for (const auto& r : in_flight) std::printf("  running %s\n", r.c_str());
+  return 0;
+}
+
+int listStudies() {
+  for (const scene::CatalogEntry& c : study::builtinStudies())
+    std::printf("%-16s %s\n", c.name.c_str(), c.description.c_str());
+  return 0;
+}
+
+int checkStudy(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const study::StudyDef def = study::loadStudy(file, overrides);
+  const std::vector<study::CaseDef> cases = study::expandCases(def);
+  // every cell's scene loads (the seeds of a cell share it)
+  std::string last_cell;
+  int cells = 0;
+  for (const study::CaseDef& c : cases) {
+    if (cells > 0 && c.cell == last_cell) continue;
+    last_cell = c.cell;
+    ++cells;
+    try {
+      const scene::SceneDef s = scene::loadScene(c.scene, c.overrides, c.seed);
+      scene::buildSimulation(s)->finalize();
+    } catch (const Error& e) {
+      throw Error(file.string() + ": case " + c.id + " (" + c.cell + "): " + e.what());
+    }
+  }
+  std::printf("%s: valid study '%s'. %zu cases (%d cells x %zu seeds) of %s\n", file.c_str(), def.name.c_str(),
+              cases.size(), cells, def.seeds ? def.seeds->size() : std::size_t{1}, def.scene.c_str());
+  return 0;
+}
+
+}  // namespace moonpool::cli
+
+namespace moonpool::cli {
+
+void studyBenchmark() {
+  // four seeds of the built-in splash drop, 4 s each (slamming, buoyancy, a floating barge):
+  // each once as `moonpool run` alone, then all four as a study with one job
+  const auto scene_file = scene::resolveScene("splash_drop");
+  const std::vector<std::string> sets = {"simulation.duration=4"};
+  const auto tmp = std::filesystem::temp_directory_path() / ("moonpool-bench-study-" + std::to_string(::getpid()));
+  const auto program = selfExe();
+  std::vector<study::CaseDef> cases;
+  for (unsigned long long seed = 1; seed <= 4; ++seed) {
+    study::CaseDef c;
+    c.scene = scene_file;
+    c.overrides = sets;
+    c.seed = seed;
+    c.params = {{"seed_axis", std::to_string(seed)}};
+    c.cell = "seed_axis=" + std::to_string(seed);
+    c.id = study::caseId(c.scene, c.overrides, c.seed);
+    cases.push_back(c);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const study::CaseDef& c : cases) {
+    std::vector<std::string> argv = {program.string(), "run", c.scene.string(), "--out", (tmp / "alone" / c.id).string(),
+                                     "--seed", std::to_string(*c.seed), "--set", "video.enabled=false"};
+    for (const std::string& o : c.overrides) argv.insert(argv.end(), {"--set", o});
+    const render::ProgramResult r = render::runProgram(argv);
+    if (r.exit_code != 0) throw Error("bench: splash_drop alone failed: " + r.stderr_text);
+  }
+  const double alone = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  study::StudyDef def;
+  def.name = "bench";
+  def.file = scene_file;
+  def.scene = scene_file;
+  study::RunnerOptions opt;
+  opt.program = program;
+  opt.jobs = 1;
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto results = study::runCases(cases, tmp / "study", opt);
+  study::writeResults(def, cases, results, tmp / "study");
+  study::writeReport(def, cases, results, tmp / "study");
+  const double in_study = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  for (const auto& r : results)
+    if (r.status != "completed") throw Error("bench: a study case failed: " + r.reason);
+  std::filesystem::remove_all(tmp);
+  const double n = static_cast<double>(cases.size());
+  const double per_case = (in_study - alone) / n;
+  std::printf("study engine (4 seeds of splash_drop, 4 s each, one job; target under 2 %% or 0.2 s a case):\n");
+  std::printf("  alone %.3f s a case, in a study %.3f s a case (results and report included): overhead %+.3f s "
+              "(%+.1f %%) a case\n",
+              alone / n, in_study / n, per_case, 100.0 * per_case / (alone / n));
+  std::fflush(stdout);
+}
+
+}  // namespace moonpool::cli

@@ -1,0 +1,38 @@
+#pragma once
+// The study commands: `moonpool study`, `study status`, `study collect`, `studies`, and `check`
+// of a study file.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace moonpool::cli {
+
+struct StudyRequest {
+  std::string study;                         // path or built-in name
+  std::optional<std::filesystem::path> out;  // default studies/<name>/
+  int jobs = 0;                              // 0: the number of cores
+  std::vector<std::string> overrides;        // --set, on every case's scene
+  std::vector<std::string> only;             // --only CASE_ID (or a prefix of one)
+};
+
+// Returns 0 when every case completed, 2 when some failed, 130 when interrupted.
+int runStudy(const StudyRequest& req);
+// What is done, running, failed and left in a study folder.
+int studyStatus(const std::filesystem::path& dir);
+// Rebuild the results (SQLite, CSV, tables, report) from the case folders.
+int collectStudy(const std::filesystem::path& dir);
+int listStudies();
+// Validate a study file: the study, and every case's scene. Returns 0 when valid.
+int checkStudy(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+}  // namespace moonpool::cli
+
+namespace moonpool::cli {
+
+// `moonpool bench`'s study section: the wall time of cases run through the study engine
+// against the same runs started alone, per case.
+void studyBenchmark();
+
+}  // namespace moonpool::cli

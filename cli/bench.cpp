@@ -293,7 +293,12 @@ void panelMethodBenchmark() {
 }
 }  // namespace
 
-int bench(const std::filesystem::path& database) {
+int bench(const std::filesystem::path& database, const std::string& only) {
+  if (only == "study") {
+    studyBenchmark();
+    return 0;
+  }
+  if (!only.empty()) throw Error("bench --only: the sections that run alone are: study");
   sceneBenchmarks();
   operationBenchmarks();
   waveBenchmark();

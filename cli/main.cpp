@@ -90,10 +90,11 @@ int main(int argc, char** argv) {
   cli::HydroSolveRequest solve_req;
   cli::HydroGenerateRequest generate_req;
   const auto solve_cmds = cli::addHydroSolveCommands(*hydro_cmd, solve_req, generate_req);
-  std::string bench_db;
+  std::string bench_db, bench_only;
   auto* bench_cmd = app.add_subcommand("bench", "run the benchmark scenes and kernels and print figures");
   bench_cmd->add_option("--database", bench_db,
                         "a WAMIT set for the radiation benchmark (default: ../shared's sphere when present)");
+  bench_cmd->add_option("--only", bench_only, "run one section only: study");
   app.add_subcommand("test", "build and run the test suite (handled by the ./moonpool script)");
 
   CLI11_PARSE(app, argc, argv);
@@ -141,7 +142,7 @@ int main(int argc, char** argv) {
       const std::filesystem::path fallback =
           std::filesystem::path(MOONPOOL_SOURCE_DIR) / "../shared/data/wamit/sphere_r5_depth50/sphere.out";
       if (bench_db.empty() && std::filesystem::exists(fallback)) bench_db = fallback.string();
-      return cli::bench(bench_db);
+      return cli::bench(bench_db, bench_only);
     }
     std::fprintf(stderr, "moonpool test: run it through the ./moonpool script at the repository root\n");
     return 1;

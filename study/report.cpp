@@ -135,23 +135,33 @@ std::vector<fs::path> drawPlots(const std::vector<PlotDef>& plots, const std::ve
 
 std::vector<PlotDef> reportPlots(const StudyDef& def, const std::vector<CaseDef>& cases) {
   if (!def.plots.empty()) return def.plots;
-  std::vector<std::string> numeric;  // params with several numeric values
+  // the axes' params (not the derived ones) that take several values, and which are numbers
+  std::set<std::string> derived;
+  for (const DerivedDef& d : def.derived) derived.insert(d.name);
+  std::vector<std::string> varying, numeric;
   if (!cases.empty())
     for (const auto& [name, v0] : cases.front().params) {
-      std::set<double> values;
+      if (derived.count(name)) continue;
+      std::set<std::string> values;
       bool all = true;
       for (const CaseDef& c : cases) {
         const std::string* v = param(c.params, name);
         char* end = nullptr;
-        const double x = v ? std::strtod(v->c_str(), &end) : 0.0;
+        if (v) std::strtod(v->c_str(), &end);
         all = all && v && !v->empty() && end == v->c_str() + v->size();
-        values.insert(x);
+        if (v) values.insert(*v);
       }
-      if (all && values.size() > 1) numeric.push_back(name);
+      if (values.size() < 2) continue;
+      varying.push_back(name);
+      if (all) numeric.push_back(name);
     }
   std::vector<PlotDef> out;
   if (numeric.empty()) return out;
-  for (const MetricDef& m : def.metrics) out.push_back({m.name, numeric[0], numeric.size() > 1 ? numeric[1] : "", "mean"});
+  // against the first numeric axis, a line per value of the first other varying one
+  std::string lines;
+  for (const std::string& v : varying)
+    if (v != numeric[0] && lines.empty()) lines = v;
+  for (const MetricDef& m : def.metrics) out.push_back({m.name, numeric[0], lines, "mean"});
   return out;
 }
 
@@ -176,8 +186,8 @@ StudyReport writeReport(const StudyDef& def, const std::vector<CaseDef>& cases, 
        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}"
        "th{background:#eee}.failed{color:#b00}img{max-width:100%}</style></head><body>\n";
   h << "<h1>Study " << escapeHtml(def.name) << "</h1>\n<p>" << escapeHtml(def.description) << "</p>\n";
-  h << "<p>Study file " << escapeHtml(fs::absolute(def.file).string()) << ", base scene "
-    << escapeHtml(fs::absolute(def.scene).string()) << ".</p>\n";
+  h << "<p>Study file " << escapeHtml(absoluteOrEmpty(def.file)) << ", base scene "
+    << escapeHtml(absoluteOrEmpty(def.scene)) << ".</p>\n";
   h << "<p id=\"counts\">" << cases.size() << " cases: " << completed << " completed, " << failed << " failed, "
     << cases.size() - static_cast<std::size_t>(completed + failed) << " not run.</p>\n";
   if (!def.references.empty()) {

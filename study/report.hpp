@@ -19,8 +19,8 @@ struct StudyReport {
   std::string plot_error;                    // why there are no plots; empty when fine
 };
 
-// The plots the report draws: the study's plots:, else each metric against the first axis
-// param with several numeric values, a line per value of the next such param.
+// The plots the report draws: the study's plots:, else each metric's mean against the first
+// axis param with several numeric values, a line per value of the next axis param that varies.
 std::vector<PlotDef> reportPlots(const StudyDef& def, const std::vector<CaseDef>& cases);
 
 // Write report.html (atomically) after writeResults() wrote the tables; throws Error when it

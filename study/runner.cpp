@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "engine/error.hpp"
+#include "engine/results.hpp"
 
 namespace moonpool::study {
 namespace {
@@ -139,7 +140,7 @@ CaseResult finishCase(const Running& r, int wait_status, const std::filesystem::
     return res;
   }
   res.status = "failed";
-  if (r.timed_out) res.reason = "timed out after " + std::to_string(static_cast<long>(opt.case_timeout)) + " s wall time";
+  if (r.timed_out) res.reason = "timed out after " + formatNumber(opt.case_timeout) + " s of wall time";
   else if (WIFSIGNALED(wait_status))
     res.reason = std::string("crashed: signal ") + std::to_string(WTERMSIG(wait_status)) + " (" +
                  strsignal(WTERMSIG(wait_status)) + ")";

@@ -137,8 +137,8 @@ void writeDatabase(const StudyDef& def, const std::vector<CaseDef>& cases, const
     sqlite3_stmt* st = db.prepare("INSERT INTO study VALUES (?, ?)");
     db.row(st, {"name", def.name});
     db.row(st, {"description", def.description});
-    db.row(st, {"study_file", std::filesystem::absolute(def.file).string()});
-    db.row(st, {"scene_file", std::filesystem::absolute(def.scene).string()});
+    db.row(st, {"study_file", absoluteOrEmpty(def.file)});
+    db.row(st, {"scene_file", absoluteOrEmpty(def.scene)});
 
     std::vector<std::string> names;
     if (!cases.empty())
@@ -238,6 +238,10 @@ std::string tableCsv(const TableDef& t, const std::vector<Aggregate>& cells) {
 
 }  // namespace
 
+std::string absoluteOrEmpty(const std::filesystem::path& p) {
+  return p.empty() ? std::string() : std::filesystem::absolute(p).string();
+}
+
 std::vector<std::string> metricNames(const StudyDef& def, const std::vector<CaseResult>& results) {
   std::vector<std::string> names;
   for (const MetricDef& m : def.metrics) names.push_back(m.name);
@@ -275,6 +279,7 @@ std::vector<Comparison> compare(const StudyDef& def, const std::vector<Aggregate
 
 void writeResults(const StudyDef& def, const std::vector<CaseDef>& cases, const std::vector<CaseResult>& results,
                   const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
   const std::vector<Aggregate> cells = aggregate(cases, results);
   writeDatabase(def, cases, results, cells, dir / "study.sqlite");
 

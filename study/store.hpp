@@ -35,6 +35,9 @@ std::vector<Comparison> compare(const StudyDef& def, const std::vector<Aggregate
 void writeResults(const StudyDef& def, const std::vector<CaseDef>& cases, const std::vector<CaseResult>& results,
                   const std::filesystem::path& dir);
 
+// the absolute form of a path, "" for an empty one (a study built in code has no file)
+std::string absoluteOrEmpty(const std::filesystem::path& p);
+
 // the metric names in results.csv order: the study's, then the criteria's sorted
 std::vector<std::string> metricNames(const StudyDef& def, const std::vector<CaseResult>& results);
 

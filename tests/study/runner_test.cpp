@@ -97,6 +97,17 @@ TEST(Runner, FailingCaseIsRecordedWhileTheOthersFinish) {
   // the scene's criterion comes along as a verdict
   EXPECT_EQ(*results[0].metrics.at("criteria.stays_up").value, 1.0);
 
+  // a case past its wall-time limit is stopped and recorded as failed, with the reason
+  std::vector<CaseDef> slow = {cases[0]};
+  slow[0].overrides.push_back("simulation.duration=100000");
+  slow[0].id = caseId(slow[0].scene, slow[0].overrides, slow[0].seed);
+  RunnerOptions limited = options(def, 1);
+  limited.case_timeout = 0.5;
+  const CaseResult timed_out = runCases(slow, dir, limited).front();
+  EXPECT_EQ(timed_out.status, "failed");
+  EXPECT_EQ(timed_out.reason, "timed out after 0.5 s of wall time");
+  EXPECT_LT(timed_out.wall_time_s, 10.0);
+
   writeResults(def, cases, results, dir);
   EXPECT_EQ(query(dir / "study.sqlite", "SELECT status, exit_code FROM cases ORDER BY mass"),
             (std::vector<std::string>{"failed|1", "completed|0", "completed|0"}));

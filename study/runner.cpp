@@ -160,7 +160,7 @@ CaseResult finishCase(const Running& r, int wait_status, const std::filesystem::
     }
   }
   if (res.status == "completed" && !opt.keep_timeseries)
-    for (const char* f : {"timeseries.csv", "timeseries.h5"}) std::filesystem::remove(dir / f);
+    std::filesystem::remove(dir / "timeseries.csv");
   writeAtomically(dir / "result.json", toJson(res).dump(2) + "\n");
   return res;
 }

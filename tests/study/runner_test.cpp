@@ -81,7 +81,11 @@ TEST(Runner, FailingCaseIsRecordedWhileTheOthersFinish) {
   std::vector<std::string> seen;
   RunnerOptions opt = options(def, 2);
   opt.on_case = [&](const CaseResult& r) { seen.push_back(r.id); };
+  opt.keep_timeseries = false;
   const auto results = runCases(cases, dir, opt);
+  // keep_timeseries: false keeps the summary and drops the series of a completed case
+  EXPECT_TRUE(fs::exists(caseDir(dir, cases[0].id) / "summary.json"));
+  EXPECT_FALSE(fs::exists(caseDir(dir, cases[0].id) / "timeseries.csv"));
   ASSERT_EQ(results.size(), 3u);
   EXPECT_EQ(results[0].status, "completed") << results[0].reason;
   EXPECT_EQ(results[2].status, "completed") << results[2].reason;

@@ -1,4 +1,5 @@
 #include "cli/bench.hpp"
+#include "cli/study.hpp"
 
 #include <unistd.h>
 
@@ -306,7 +307,12 @@ void panelMethodBenchmark() {
 }
 }  // namespace
 
-int bench(const std::filesystem::path& database) {
+int bench(const std::filesystem::path& database, const std::string& only) {
+  if (only == "study") {
+    studyBenchmark();
+    return 0;
+  }
+  if (!only.empty()) throw Error("bench --only: the sections that run alone are: study");
   sceneBenchmarks();
   operationBenchmarks();
   waveBenchmark();
@@ -314,6 +320,7 @@ int bench(const std::filesystem::path& database) {
   radiationBenchmark(database);
   panelMethodBenchmark();
   renderBenchmark();
+  studyBenchmark();
   return 0;
 }
 

@@ -45,7 +45,13 @@ std::filesystem::path prepareRunFolder(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   std::filesystem::path moved;
+  // a study's case folder, laid out by the study runner for this run: its case.json and log.txt stay
+  const auto studyCaseFile = [](const fs::directory_entry& e) {
+    const std::string name = e.path().filename().string();
+    return e.is_regular_file() && (name == "case.json" || name == "log.txt");
+  };
   if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
+    if (std::all_of(fs::directory_iterator(dir, ec), fs::directory_iterator(), studyCaseFile)) return moved;
     if (!fs::exists(dir / "summary.json") && !fs::exists(dir / "timeseries.csv"))
       throw Error(dir.string() + ": the folder holds files that are not a Moonpool run; give --out a new or empty folder");
     if (fs::equivalent(dir, fs::current_path(), ec))

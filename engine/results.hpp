@@ -49,7 +49,8 @@ struct RunStatus {
 // timeseries.csv) is renamed to DIR.previous (DIR.previous-2, ... when taken), so that the new
 // run's files never sit beside the old ones and no finished result is lost; returns where it
 // went (empty when nothing moved). A folder that holds other files is refused (Error): it is not
-// a run, and nothing of the user's is moved. The folder is created; Error when it cannot be.
+// a run, and nothing of the user's is moved; a study's case folder (only the runner's case.json and
+// log.txt) is used as it is. The folder is created; Error when it cannot be.
 std::filesystem::path prepareRunFolder(const std::filesystem::path& dir);
 
 class RunOutput {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
 
@@ -138,7 +139,8 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
   kernel_.resize(n_, n_ * lags_);
   for (int j = 0; j < lags_; ++j) {
     const double w = (j == 0 || j == lags_ - 1) ? 0.5 : 1.0;
-    kernel_.block(0, j * n_, n_, n_) = (-dt_ * w) * kernel.at(j * dt_);
+    const double window = def.window == KernelWindow::bartlett ? 1.0 - static_cast<double>(j) / (lags_ - 1) : 1.0;
+    kernel_.block(0, j * n_, n_, n_) = (-dt_ * w * window) * kernel.at(j * dt_);
   }
   reset();
 }
@@ -155,6 +157,13 @@ Eigen::VectorXd RadiationConvolution::step(const Eigen::VectorXd& v) {
   history_.segment(head_ * n_, n_) = v;
   history_.segment((head_ + lags_) * n_, n_) = v;
   return kernel_ * history_.segment(head_ * n_, n_ * lags_);
+}
+
+Eigen::MatrixXcd RadiationConvolution::transfer(double w) const {
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n_, n_);
+  for (int j = 0; j < lags_; ++j)
+    h -= kernel_.block(0, j * n_, n_, n_).cast<std::complex<double>>() * std::polar(1.0, -w * j * dt_);
+  return h;
 }
 
 }  // namespace moonpool::hydro

@@ -101,7 +101,8 @@ TEST(EnergyAudit, DampingWorkOfAHeaveDecayEqualsTheEnergyLost) {
 
 TEST(EnergyAudit, WarnsWhenTheRadiationFeedsEnergyIn) {
   // a "radiation" source with negative damping: the oscillation grows, its work is positive
-  const double m = 1000.0, k = 1000.0, c = -2.0 * 0.02 * std::sqrt(k * m);
+  // (1,000 t on 1e6 N/m from 1 m: E0 = 0.5 MJ, above the audit's 1 kJ floor)
+  const double m = 1e6, k = 1e6, c = -2.0 * 0.02 * std::sqrt(k * m);
   Decay d = makeDecay(m, k, c, "radiation", 20.0);
   d.sim->run(nullptr);
   const auto& r = d.audit->work().at("radiation");

@@ -24,7 +24,9 @@ Eigen::VectorXd scaling(const HydroDatabase& db, const std::vector<Eigen::Matrix
     double largest = 0.0;
     for (int j = 0; j < n; ++j)
       if (kind[j] == kind[i] && (kind[i] != 2 || j == i)) largest = std::max(largest, peak(j));
-    if (peak(i) > 1e-6 * largest && peak(i) > 0.0) s(i) = 1.0 / std::sqrt(peak(i));
+    // a dof far smaller than the largest of its kind weighs as 1e-3 of it, so that its
+    // round-off (e.g. the yaw of a near-axisymmetric body) is not blown up to order one
+    if (peak(i) > 1e-6 * largest && peak(i) > 0.0) s(i) = 1.0 / std::sqrt(std::max(peak(i), 1e-3 * largest));
   }
   return s;
 }

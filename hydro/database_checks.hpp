@@ -6,7 +6,8 @@
 // Both are tested on the matrices scaled to be dimensionless, S X S with S = diag(1/sqrt(peak_i)),
 // peak_i the largest |X_ii(w)| over the band (so surge, roll, ... of every body weigh alike);
 // dofs whose peak is below 1e-6 of the largest of their kind (translation or rotation) carry
-// round-off only (yaw of a body of revolution) and are left out.
+// round-off only (yaw of a body of revolution) and are left out; peaks below 1e-3 of it count
+// as 1e-3 of it (a weakly damped dof's noise is measured against its kind's scale).
 // The valid band runs from the first frequency to the last one before the first failure; the
 // radiation kernels use only that band (hydro/retardation.hpp gives the tail above it).
 

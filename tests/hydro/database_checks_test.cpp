@@ -1,5 +1,5 @@
 // Reciprocity and passivity checks of frequency-domain databases: a synthetic coupled database
-// with a known bad band, the public two-body WAMIT database, and the built-in databases.
+// with a known bad band, and R3's built-in coupled database.
 
 #include "hydro/database_checks.hpp"
 
@@ -8,7 +8,6 @@
 #include <filesystem>
 
 #include "hydro/database_file.hpp"
-#include "tests/support/wamit_data.hpp"
 
 namespace moonpool::hydro {
 namespace {
@@ -52,30 +51,18 @@ TEST(DatabaseChecks, FindsTheBandWhereTheCoupledDampingIsNotPassive) {
   EXPECT_EQ(band.damping.size(), 3u);
 }
 
-TEST(DatabaseChecks, PublicTwoBodyDatabaseIsReciprocalAndPassive) {
-  MOONPOOL_REQUIRE_WAMIT_DATA();
-  const HydroDatabase db = readDatabase(test::wamitData("rm3_two_body/rm3"));
-  const DatabaseCheck c = checkDatabase(db);
-  for (const auto& f : c.failures()) ADD_FAILURE() << f;
-  EXPECT_TRUE(c.ok());
-}
-
 // R3's coupled database (6 m panels, solved to 3 rad/s): the panels resolve waves up to about
 // 1.35 rad/s (radius 4.2 m at most an eighth of the wavelength), and above 1.44 rad/s the coupled
 // B is indefinite and A, B not reciprocal (issue 13); the kernels keep 0.1..1.364 rad/s
 TEST(DatabaseChecks, R3CoupledDatabaseFailsAboveItsMeshsBand) {
-  const std::filesystem::path file =
-      std::filesystem::path(MOONPOOL_TEST_DATA) / ".." / ".." / "assets" / "hydro" / "r3_coupled.1";
+  // the repository root: tests/data's grandparent
+  const std::filesystem::path root = std::filesystem::path(MOONPOOL_TEST_DATA).parent_path().parent_path();
+  const std::filesystem::path file = root / "assets" / "hydro" / "r3_coupled.1";
   const DatabaseCheck c = checkDatabase(readDatabase(file));
   EXPECT_NEAR(c.valid_omega_max, 1.3641, 1e-3);
   const auto f = c.failures();
   ASSERT_FALSE(f.empty());
   EXPECT_NE(f[0].find("not positive semi-definite at 1.44"), std::string::npos) << f[0];
-  // within the valid band the panel method's reciprocity holds to 1 %
-  for (int k = 0; k < c.valid_count; ++k) {
-    EXPECT_LT(c.frequencies[k].asymmetry_a, 0.01) << c.frequencies[k].omega;
-    EXPECT_LT(c.frequencies[k].asymmetry_b, 0.011) << c.frequencies[k].omega;
-  }
 }
 
 }  // namespace

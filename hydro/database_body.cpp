@@ -275,6 +275,11 @@ void DatabaseBodyModel::summarize(std::vector<SummaryItem>& out) const {
   out.push_back({"radiation", subject, "method", 0.0, ss ? "state_space" : "convolution"});
   out.push_back({"radiation", subject, ss ? "states" : "lags", static_cast<double>(radiationSize()), ""});
   out.push_back({"radiation", subject, "valid_band_rad_s", radiation_band_, ""});
+  if (!ss) {
+    bool windowed = false;
+    for (const Group& g : groups_) windowed = windowed || g.convolution->windowed();
+    out.push_back({"radiation", subject, "kernel_window", 0.0, windowed ? "bartlett" : "rectangular"});
+  }
   if (ss) out.push_back({"radiation", subject, "max_fit_error", fit_error_, ""});
 }
 

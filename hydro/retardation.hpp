@@ -69,14 +69,17 @@ Eigen::MatrixXd infiniteFrequencyAddedMass(const HydroDatabase& db, double t_max
 // and the convolution then feeds energy into the bodies. The triangle (Bartlett) window
 // 1 - t / T_mem has a non-negative transform (Fejer's kernel), so the windowed kernel's damping
 // is B smoothed by a positive weight of width ~ 2 pi / T_mem: positive semi-definite wherever
-// B is. Passive by construction, at the price of that smoothing.
-enum class KernelWindow { rectangular, bartlett };
+// B is. Passive by construction, at the price of that smoothing (and of K(t) scaled down by
+// 1 - t / T_mem). automatic: the rectangle when the truncated kernel is passive (the smallest
+// eigenvalue of S (H + H^*) S / 2 over 0..1.5 times the band top, S = diag(1/sqrt(peak B_ii)),
+// is above -0.005), else the triangle.
+enum class KernelWindow { automatic, rectangular, bartlett };
 
 struct ConvolutionDef {
   double dt = 0.01;       // simulation time step [s]
   double memory = 60.0;   // memory length T_mem [s]
-  KernelWindow window = KernelWindow::bartlett;
   RetardationDef kernel;
+  KernelWindow window = KernelWindow::automatic;
   std::vector<std::string> validate() const;
 };
 
@@ -96,12 +99,16 @@ class RadiationConvolution {
   // the discrete kernel's transfer function H(w) = dt sum_j w_j K(t_j) e^{-i w t_j}: the force is
   // -H v for v = Re{v e^{i w t}} [kg/s, ...]. Passive when H + H^* is positive semi-definite.
   Eigen::MatrixXcd transfer(double w) const;
+  bool windowed() const { return windowed_; }          // the triangle window is applied
+  double passivityMargin() const { return margin_; }  // smallest scaled eigenvalue of the rectangle's kernel [-]
 
  private:
   int n_ = 0;
   int lags_ = 0;
   double dt_ = 0.0;
   int head_ = 0;              // slot of the newest sample
+  bool windowed_ = false;
+  double margin_ = 0.0;
   Eigen::MatrixXd kernel_;    // n x (n lags): block j = -dt w_j K(t_j)
   Eigen::VectorXd history_;   // doubled ring buffer, 2 lags samples of n
 };

@@ -7,7 +7,6 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
-#include <tuple>
 
 #include <Eigen/Dense>
 
@@ -423,104 +422,6 @@ PairFit fitPair(const Samples& d, int order, const StateSpaceDef& def, bool pass
   return fit;
 }
 
-// Whole-system passivity (Grivet-Talocia 2004, residue perturbation): the Hermitian part of
-// H(j w) = [K_ij(j w)] must be positive semi-definite at every w, and so must the matrix of the
-// high-frequency asymptotes -sum Re(r p) (Re H ~ D / w^2). On the scaled matrices S H S
-// (S = diag(1/sqrt(peak |K_ii|))) each local minimum of the smallest eigenvalue lambda < 0 over
-// a dense sweep, with eigenvector q, moves to first order by Re(q^H S dH S q), linear in the
-// pairs' real coefficients; the smallest change in the band-weighted norm of every pair's
-// response that lifts those minima to a margin (K(0) = 0 kept) is applied, and the sweep
-// repeated until it passes. The asymptote matrix enters as D / w_top^2 (Re H at the band top
-// were it reached). Returns the smallest scaled eigenvalue before and after.
-std::pair<double, double> enforceSystemPassivity(RadiationFit& fit, const std::vector<double>& omega,
-                                                 const Eigen::VectorXd& share, const Eigen::VectorXd& scale,
-                                                 int rounds) {
-  const int n = fit.ndof, np = static_cast<int>(fit.pairs.size());
-  std::vector<int> offset(np + 1, 0);
-  std::vector<cd> all_poles;
-  for (int p = 0; p < np; ++p) {
-    offset[p + 1] = offset[p] + fit.pairs[p].states();
-    all_poles.insert(all_poles.end(), fit.pairs[p].poles.begin(), fit.pairs[p].poles.end());
-  }
-  const int nc = offset[np];
-  // band-weighted Gram matrix of each pair's basis, inverted
-  std::vector<Eigen::MatrixXd> q_inv(np);
-  for (int p = 0; p < np; ++p) {
-    const int m = fit.pairs[p].states();
-    Eigen::MatrixXd q = Eigen::MatrixXd::Zero(m, m);
-    for (std::size_t k = 0; k < omega.size(); ++k) {
-      const Eigen::VectorXcd phi = basis(fit.pairs[p].poles, omega[k]);
-      q += share(k) * (phi.conjugate() * phi.transpose()).real();
-    }
-    q += 1e-9 * q.trace() / m * Eigen::MatrixXd::Identity(m, m);
-    q_inv[p] = q.inverse();
-  }
-  const std::vector<double> grid = checkGrid(omega.back(), all_poles, 4000, 800, 1000.0);
-  const double top2 = omega.back() * omega.back();
-  // smallest scaled eigenvalue and its eigenvector at w (w = infinity: the asymptote matrix)
-  const auto lowest = [&](double w, Eigen::VectorXcd* vec) {
-    Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n, n);
-    for (const PairFit& f : fit.pairs)
-      h(f.row, f.col) =
-          std::isinf(w) ? cd(highFrequencyRow(f.poles).dot(realCoefficients(f)) / top2, 0.0) : f.evaluate(w);
-    const Eigen::MatrixXcd g = scale.asDiagonal() * (0.5 * (h + h.adjoint())) * scale.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(g);
-    if (vec) *vec = eig.eigenvectors().col(0);
-    return eig.eigenvalues()(0);
-  };
-  const auto sweep = [&](std::vector<std::pair<double, double>>* minima) {
-    std::vector<double> lam(grid.size());
-    for (std::size_t k = 0; k < grid.size(); ++k) lam[k] = lowest(grid[k], nullptr);
-    const double inf = std::numeric_limits<double>::infinity();
-    double worst = std::min(0.0, lowest(inf, nullptr));
-    if (minima && worst < 0.0) minima->push_back({inf, worst});
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      worst = std::min(worst, lam[k]);
-      const bool minimum = (k == 0 || lam[k] <= lam[k - 1]) && (k + 1 == grid.size() || lam[k] <= lam[k + 1]);
-      if (minima && minimum && lam[k] < 0.0) minima->push_back({grid[k], lam[k]});
-    }
-    return worst;
-  };
-  const double before = sweep(nullptr);
-  double after = before;
-  double margin = 1e-6;
-  for (int round = 0; round < rounds && after < 0.0; ++round) {
-    std::vector<std::pair<double, double>> minima;
-    sweep(&minima);
-    // rows: one per violation, then K_p(0) = 0 for every pair
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(minima.size() + np, nc);
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(minima.size() + np);
-    for (std::size_t v = 0; v < minima.size(); ++v) {
-      Eigen::VectorXcd q;
-      const double w = minima[v].first;
-      const double lam = lowest(w, &q);
-      for (int p = 0; p < np; ++p) {
-        const PairFit& f = fit.pairs[p];
-        const cd weight = std::conj(q(f.row)) * q(f.col) * scale(f.row) * scale(f.col);
-        if (std::isinf(w)) {
-          a.row(v).segment(offset[p], f.states()) = (weight.real() / top2) * highFrequencyRow(f.poles).transpose();
-        } else {
-          a.row(v).segment(offset[p], f.states()) = (weight * basis(f.poles, w)).real().transpose();
-        }
-      }
-      d(v) = margin - lam;
-    }
-    for (int p = 0; p < np; ++p)
-      a.row(minima.size() + p).segment(offset[p], fit.pairs[p].states()) = basis(fit.pairs[p].poles, 0.0).real().transpose();
-    // dc = Q^-1 A^T (A Q^-1 A^T)^-1 d
-    Eigen::MatrixXd qa(nc, a.rows());
-    for (int p = 0; p < np; ++p) {
-      const int m = fit.pairs[p].states();
-      qa.middleRows(offset[p], m) = q_inv[p] * a.middleCols(offset[p], m).transpose();
-    }
-    const Eigen::VectorXd dc = qa * (a * qa).completeOrthogonalDecomposition().solve(d);
-    for (int p = 0; p < np; ++p) storeResidues(realCoefficients(fit.pairs[p]) + dc.segment(offset[p], fit.pairs[p].states()), &fit.pairs[p]);
-    after = sweep(nullptr);
-    margin = std::min(10.0 * margin, 1e-4);
-  }
-  return {before, after};
-}
-
 }  // namespace
 
 std::vector<std::string> StateSpaceDef::validate() const {
@@ -637,16 +538,6 @@ RadiationFit fitRadiation(const HydroDatabase& db, const StateSpaceDef& def) {
       }
       fit.pairs.push_back(best);
     }
-  }
-  // the whole coupled system passive, not only its diagonal; then each pair's error again
-  Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i)
-    if (peak(i, i) > 0.0) scale(i) = 1.0 / std::sqrt(peak(i, i));
-  std::tie(fit.system_min_eigen_before, fit.system_min_eigen) =
-      enforceSystemPassivity(fit, db.omega, share, scale, def.passivity_rounds);
-  for (PairFit& f : fit.pairs) {
-    const Samples& d = data[f.row * n + f.col];
-    f.relative_error = bandError(f.poles, realCoefficients(f), d);
   }
   return fit;
 }

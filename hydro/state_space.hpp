@@ -23,9 +23,6 @@
 //   asymptote -sum Re(r p) / w^2), the residues are refitted by least squares subject to
 //   Re K_ii >= 0 on a grid (a small dense inequality-constrained least squares, solved through
 //   its non-negative least-squares dual); the result is re-checked on the dense grid.
-// * Passivity of the whole (coupled) system, Herm K(j w) >= 0 as a matrix at every w: after the
-//   pair fits, the residues of all pairs are perturbed (least change of the band responses)
-//   until a dense frequency sweep of the smallest eigenvalue passes (system_min_eigen).
 // * Order grows in steps of 2 until the relative L2 error over the band reaches target_error
 //   or max_order (the best order is kept).
 
@@ -84,11 +81,6 @@ struct RadiationFit {
   std::vector<PairFit> pairs;                 // fitted pairs (negligible ones left out)
   std::vector<PassivityViolation> passivity;  // diagonal terms with Re K_ii < 0 left after enforcement
   std::vector<PassivityViolation> corrected;  // diagonal violations that enforcement removed
-  // smallest eigenvalue of the Hermitian part of S K(j w) S over a dense sweep (and of the
-  // high-frequency asymptote matrix), S = diag(1/sqrt(peak |K_ii|)): the whole system's
-  // passivity (>= 0: passive) before and after its enforcement [-]
-  double system_min_eigen_before = 0.0;
-  double system_min_eigen = 0.0;
   int stateCount() const;
   double maxRelativeError() const;
 };

@@ -70,6 +70,10 @@ TriMesh loadMesh(const std::filesystem::path& path, double scale) {
     }
   }
   if (mesh.triangles.empty()) throw Error(path.string() + ": the file holds no triangles");
+  // a vertex at NaN or infinity (or one that the scale sends there) has no place in any cell
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (!mesh.vertices[v].allFinite())
+      throw Error(path.string() + ": vertex " + std::to_string(v + 1) + " is not a finite point (NaN or infinity)");
   weldVertices(mesh, 1e-9 * std::max(1.0, scale));
   return mesh;
 }

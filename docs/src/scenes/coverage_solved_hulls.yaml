@@ -6,6 +6,7 @@ description: Coverage - a swell, and databases solved by the panel method from e
 simulation:
   dt: 0.02
   duration: 1
+  statics: off   # a free hull in current and wind has no static equilibrium: start from the given pose
 environment:
   water: {density: 1025}
   waves: {type: jonswap, hs: 1, tp: 8, components: 10}

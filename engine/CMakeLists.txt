@@ -3,7 +3,6 @@ add_library(moonpool_engine
   channels.cpp
   contact_monitor.cpp
   criteria.cpp
-  energy_audit.cpp
   mesh_io.cpp
   results.cpp
   sha256.cpp

@@ -1,4 +1,4 @@
-simulation: {dt: 0.01, duration: 2}
+simulation: {dt: 0.01, duration: 2, statics: off}
 bodies:
   - name: hook
     mass_t: 5

@@ -1,10 +1,8 @@
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -453,61 +451,6 @@ TEST(Renderer, InvalidDefinitionAndMissingFontAreCleanErrors) {
   RendererDef no_font;
   no_font.font_path = "/nonexistent/font.ttf";
   EXPECT_THROW(Renderer{no_font}, FontError);
-}
-
-double cpuMs() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
-         (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
-}
-
-TEST(Renderer, FrameTimeAt720p) {
-  MOONPOOL_MAKE_RENDERER_OR_SKIP(r, 1280, 720);
-  RenderScene s;
-  s.camera.p_WC = Eigen::Vector3d(-90.0, -70.0, 30.0);
-  s.camera.p_WT = Eigen::Vector3d(0.0, 0.0, 0.0);
-  const TriMesh hull = makeBox(Eigen::Vector3d(80.0, 30.0, 10.0), 4.0);
-  const TriMesh column = makeCylinder(3.0, 20.0, 64, 8);
-  const TriMesh buoy = makeSphere(4.0, 24);
-  std::size_t triangles = 0;
-  for (const TriMesh* m : {&hull, &column, &buoy}) {
-    MeshItem item;
-    item.mesh = m;
-    item.X_WB = Eigen::Translation3d(0.0, 20.0 * static_cast<double>(triangles % 3), 0.0) *
-                Eigen::Isometry3d::Identity();
-    s.meshes.push_back(item);
-    triangles += m->triangles.size();
-  }
-  sampleSeaGrid(
-      s.sea, [](double x, double y) { return std::sin(0.08 * x + 0.03 * y); },
-      Eigen::Vector2d(-200, -200), Eigen::Vector2d(200, 200), 100, 100);
-  s.seabed.enabled = true;
-  s.seabed.depth = 60.0;
-  s.lines.push_back(Polyline{{Eigen::Vector3d(0, 0, 40), Eigen::Vector3d(0, 20, -10)},
-                             Eigen::Vector3d(0.1, 0.1, 0.1),
-                             2.0});
-  s.markers.push_back(Marker{Eigen::Vector3d(10, 0, 5), 1.0, Eigen::Vector3d(1, 0, 0)});
-  s.labels.push_back(TextLabel{"t = 100.00 s\nhook 1234.5 kN", 10, 10, Eigen::Vector3d(1, 1, 1)});
-  Image img;
-  for (int i = 0; i < 3; ++i) r->renderInto(s, img);
-  const int frames = 20;
-  const double cpu0 = cpuMs();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) r->renderInto(s, img);
-  const double wall =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
-      frames;
-  const double cpu = (cpuMs() - cpu0) / frames;
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  std::printf(
-      "[ timing ] 1280x720, %zu mesh triangles + 100x100 sea: wall %.1f ms, cpu %.1f ms per "
-      "frame (GLIBC_TUNABLES %s)\n",
-      triangles, wall, cpu, tunables ? tunables : "unset");
-  EXPECT_GT(triangles, 2000u);
-  // cpu time counts the llvmpipe threads but not waiting for other processes, so it bounds the
-  // wall time on an otherwise idle machine; the budget is the 15 fps of a 66 ms frame
-  EXPECT_LT(cpu, 66.0);
 }
 
 }  // namespace

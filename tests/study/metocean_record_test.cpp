@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "engine/error.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace moonpool;
@@ -18,23 +19,9 @@ using namespace moonpool::study;
 
 namespace {
 
-fs::path tempDir() { return fs::temp_directory_path() / ("moonpool_metocean_test_" + std::to_string(getpid())); }
+const test::TempFiles kFiles("metocean_test");
 
-// the test's files go when the test program ends
-const struct RemoveAtExit {
-  ~RemoveAtExit() {
-    std::error_code ec;
-    fs::remove_all(tempDir(), ec);
-  }
-} kRemoveAtExit;
-
-fs::path writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = tempDir();
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
-}
+fs::path writeTemp(const std::string& name, const std::string& text) { return kFiles.write(name, text); }
 
 // the message of the Error f throws
 template <class F>

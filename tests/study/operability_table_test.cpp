@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "engine/error.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace moonpool;
@@ -16,22 +17,9 @@ using namespace moonpool::study;
 
 namespace {
 
-fs::path tempDir() { return fs::temp_directory_path() / ("moonpool_optable_test_" + std::to_string(getpid())); }
+const test::TempFiles kFiles("optable_test");
 
-// the test's files go when the test program ends
-const struct RemoveAtExit {
-  ~RemoveAtExit() {
-    std::error_code ec;
-    fs::remove_all(tempDir(), ec);
-  }
-} kRemoveAtExit;
-
-fs::path writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = tempDir();
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return dir / name;
-}
+fs::path writeTemp(const std::string& name, const std::string& text) { return kFiles.write(name, text); }
 
 const char* kHeader = "tp_s,heading_deg,hs_max_m,governing_criterion,margin,cases,seeds,note\n";
 

@@ -159,6 +159,7 @@ class FrameMaker {
 }  // namespace
 
 int runScene(const RunRequest& req) {
+  const TimeSeriesFormat format = parseTimeSeriesFormat(req.timeseries);
   const auto file = scene::resolveScene(req.scene);
   scene::SceneDef def = scene::loadScene(file, req.overrides, req.seed);
   if (req.video) def.video.enabled = true;
@@ -167,7 +168,9 @@ int runScene(const RunRequest& req) {
   const auto dir = req.out.value_or(defaultOutDir(def.name));
   if (const auto moved = prepareRunFolder(dir); !moved.empty())
     std::fprintf(stderr, "note: %s held an earlier run: moved it to %s\n", dir.c_str(), moved.c_str());
-  RunOutput out(dir, runInfo(def, sim->settings().dt), sim->channels().all());
+  RunInfo info = runInfo(def, sim->settings().dt);
+  info.timeseries = format;
+  RunOutput out(dir, info, sim->channels().all());
   out.describeScene(def.description, seaStateItems(def));
 
   std::unique_ptr<render::RunVideo> video;
@@ -223,7 +226,7 @@ int runScene(const RunRequest& req) {
   std::printf("%s: %s at t = %g s in %.2f s wall (%.1fx real time)\n", def.name.c_str(), status.state.c_str(),
               status.simulated_time, status.wall_time, rtf);
   if (!status.reason.empty()) std::printf("  reason: %s\n", status.reason.c_str());
-  std::printf("results: %s\n  time series: %s\n  summary:     %s\n%s%s", dir.c_str(), (dir / "timeseries.csv").c_str(),
+  std::printf("results: %s\n  time series: %s\n  summary:     %s\n%s%s", dir.c_str(), (dir / timeSeriesFile(format)).c_str(),
               (dir / "summary.json").c_str(), video_line.c_str(), report_line.c_str());
   if (!out.writeError().empty()) {
     std::fprintf(stderr, "error: %s; summary.json says stopped, not completed\n", out.writeError().c_str());

@@ -14,6 +14,7 @@ struct RunRequest {
   std::vector<std::string> overrides;     // --set KEY=VALUE
   std::optional<unsigned long long> seed;
   bool video = false;                     // --video: render even if the scene does not ask
+  std::string timeseries = "csv";         // --timeseries: csv | hdf5
 };
 
 struct RenderRequest {

@@ -1,3 +1,6 @@
+# HDF5 time series (timeseries.h5)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+
 add_library(moonpool_engine
   body_def.cpp
   channels.cpp
@@ -5,11 +8,12 @@ add_library(moonpool_engine
   criteria.cpp
   mesh_io.cpp
   results.cpp
+  timeseries_h5.cpp
   sha256.cpp
   simulation.cpp
   statics.cpp
   tri_mesh.cpp
   world.cpp)
 target_include_directories(moonpool_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(moonpool_engine PUBLIC PkgConfig::BULLET Eigen3::Eigen PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_link_libraries(moonpool_engine PUBLIC PkgConfig::BULLET Eigen3::Eigen PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenSSL::Crypto PkgConfig::HDF5)
 moonpool_warnings(moonpool_engine)

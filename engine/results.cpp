@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/error.hpp"
+#include "engine/timeseries_h5.hpp"
 
 namespace moonpool {
 
@@ -41,6 +42,14 @@ std::string formatNumber(double v) {
   return std::string(buf, r.ptr);
 }
 
+TimeSeriesFormat parseTimeSeriesFormat(const std::string& text) {
+  if (text == "csv") return TimeSeriesFormat::csv;
+  if (text == "hdf5") return TimeSeriesFormat::hdf5;
+  throw Error("time-series format '" + text + "': expected csv or hdf5");
+}
+
+std::string timeSeriesFile(TimeSeriesFormat f) { return f == TimeSeriesFormat::hdf5 ? "timeseries.h5" : "timeseries.csv"; }
+
 std::filesystem::path prepareRunFolder(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -52,7 +61,7 @@ std::filesystem::path prepareRunFolder(const std::filesystem::path& dir) {
   };
   if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
     if (std::all_of(fs::directory_iterator(dir, ec), fs::directory_iterator(), studyCaseFile)) return moved;
-    if (!fs::exists(dir / "summary.json") && !fs::exists(dir / "timeseries.csv"))
+    if (!fs::exists(dir / "summary.json") && !fs::exists(dir / "timeseries.csv") && !fs::exists(dir / "timeseries.h5"))
       throw Error(dir.string() + ": the folder holds files that are not a Moonpool run; give --out a new or empty folder");
     if (fs::equivalent(dir, fs::current_path(), ec))
       throw Error(dir.string() + ": is the current folder and holds a run; give --out a folder of its own");
@@ -74,6 +83,16 @@ RunOutput::RunOutput(std::filesystem::path dir, RunInfo info, const std::vector<
     : dir_(std::move(dir)), info_(std::move(info)), channels_(channels), stats_(channels.size()) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
+  if (info_.timeseries == TimeSeriesFormat::hdf5) {
+    std::vector<std::string> names, units;
+    for (const Channel& c : channels_) {
+      names.push_back(c.name);
+      units.push_back(c.unit);
+    }
+    h5_ = std::make_unique<Hdf5SeriesWriter>(dir_ / "timeseries.h5", names, units);
+    row_.resize(channels_.size());
+    return;
+  }
   const auto csv_path = dir_ / "timeseries.csv";
   // read and write: a folder deleted during the run is made again from what this file holds
   csv_ = std::fopen(csv_path.c_str(), "w+");
@@ -91,6 +110,22 @@ RunOutput::~RunOutput() {
 }
 
 void RunOutput::writeRow(double t) {
+  if (h5_) {
+    if (!write_error_.empty()) throw Error(write_error_);
+    const bool in_stats = t >= info_.statistics_from - 1e-9 * std::max(1.0, t);
+    for (std::size_t i = 0; i < channels_.size(); ++i) {
+      row_[i] = channels_[i].read();
+      if (in_stats) stats_[i].add(t, row_[i]);
+    }
+    try {
+      h5_->append(t, row_.data());
+    } catch (const Error& e) {
+      write_error_ = e.what();
+      throw;
+    }
+    ++rows_;
+    return;
+  }
   // t = steps * dt carries round-off in its last digits (0.9500000000000001): 12 digits suffice
   char buf[32];
   line_.assign(buf, std::to_chars(buf, buf + sizeof buf, t, std::chars_format::general, 12).ptr);
@@ -120,7 +155,7 @@ void RunOutput::writeRow(double t) {
 
 void RunOutput::recoverDeletedFolder() {
   struct stat st {};
-  if (fstat(fileno(csv_), &st) != 0 || st.st_nlink > 0) return;
+  if (!csv_ || fstat(fileno(csv_), &st) != 0 || st.st_nlink > 0) return;
   // the file is open, its rows are still readable: write them into a new folder of the same name
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
@@ -156,8 +191,21 @@ void RunOutput::describeScene(std::string description, std::vector<SummaryItem> 
   scene_items_ = std::move(items);
 }
 
-void RunOutput::writeSummary(const RunStatus& status, const std::vector<SummaryItem>& items) {
+void RunOutput::writeSummary(const RunStatus& status_in, const std::vector<SummaryItem>& items) {
   using nlohmann::ordered_json;
+  RunStatus status = status_in;
+  // the HDF5 rows so far go to disk first: the summary never counts rows the file does not hold
+  if (h5_ && write_error_.empty()) {
+    try {
+      h5_->flush();
+    } catch (const Error& e) {
+      write_error_ = e.what();
+    }
+  }
+  if (h5_ && !write_error_.empty() && status.state != "stopped") {
+    status.state = "stopped";
+    status.reason = write_error_;
+  }
   ordered_json j;
   j["scene"] = {{"name", info_.scene_name}, {"file", info_.scene_file}, {"sha256", info_.scene_sha256}};
   if (!description_.empty()) j["scene"]["description"] = description_;

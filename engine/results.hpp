@@ -1,7 +1,9 @@
 #pragma once
 // Run results on disk, written so that nothing is lost:
-// - timeseries.csv: column t [s] then one column per channel; every row is flushed as written,
-//   so a run that is killed leaves a readable series up to its last row;
+// - the time series, in one of two formats: timeseries.csv (column t [s] then one column per
+//   channel; every row is flushed as written, so a run that is killed leaves a readable series up
+//   to its last row) or timeseries.h5 (engine/timeseries_h5.hpp: flushed a chunk at a time and at
+//   every summary, so a run that is killed leaves the rows up to its last summary);
 // - summary.json: written atomically (temporary file, then rename) at the start (status
 //   "running"), every few seconds of wall time, and at the end (status "completed" or "stopped"
 //   with the reason). Everything in it but the "performance" block is a function of the scene,
@@ -9,6 +11,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,14 @@
 #include "engine/forces.hpp"
 
 namespace moonpool {
+
+class Hdf5SeriesWriter;
+
+enum class TimeSeriesFormat { csv, hdf5 };
+// "csv" | "hdf5"; Error naming the accepted values otherwise
+TimeSeriesFormat parseTimeSeriesFormat(const std::string& text);
+// the file name in a run folder: timeseries.csv or timeseries.h5
+std::string timeSeriesFile(TimeSeriesFormat f);
 
 // Statistics of one channel over its samples.
 struct ChannelStats {
@@ -35,6 +46,7 @@ struct RunInfo {
   double duration = 0.0;
   double output_interval = 0.0;
   double statistics_from = 0.0;  // [s] rows before this time stay out of the channel statistics
+  TimeSeriesFormat timeseries = TimeSeriesFormat::csv;
 };
 
 struct RunStatus {
@@ -45,8 +57,8 @@ struct RunStatus {
   double wall_time = 0.0;         // [s]
 };
 
-// A results folder for a new run. A folder that holds an earlier run (summary.json or
-// timeseries.csv) is renamed to DIR.previous (DIR.previous-2, ... when taken), so that the new
+// A results folder for a new run. A folder that holds an earlier run (summary.json or a
+// time series) is renamed to DIR.previous (DIR.previous-2, ... when taken), so that the new
 // run's files never sit beside the old ones and no finished result is lost; returns where it
 // went (empty when nothing moved). A folder that holds other files is refused (Error): it is not
 // a run, and nothing of the user's is moved; a study's case folder (only the runner's case.json and
@@ -63,7 +75,7 @@ class RunOutput {
 
   const std::filesystem::path& dir() const { return dir_; }
   // samples every channel; Error when the row cannot be written (disk full): the file then ends
-  // at the last whole row, and every later call fails the same way
+  // at the last whole row (HDF5: the last chunk written), and every later call fails the same way
   void writeRow(double t);
   long rows() const { return rows_; }
   const std::string& writeError() const { return write_error_; }  // "" while every write succeeded
@@ -87,6 +99,8 @@ class RunOutput {
   std::vector<ChannelStats> stats_;
   std::vector<Event> events_;
   std::FILE* csv_ = nullptr;
+  std::unique_ptr<Hdf5SeriesWriter> h5_;
+  std::vector<double> row_;   // one HDF5 row
   std::string line_;
   long rows_ = 0;
   long bytes_ = 0;            // of the whole rows written

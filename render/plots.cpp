@@ -14,6 +14,8 @@
 #include <optional>
 #include <sstream>
 
+#include "engine/error.hpp"
+#include "engine/timeseries_h5.hpp"
 #include "render/video_writer.hpp"
 
 namespace moonpool::render {
@@ -174,6 +176,17 @@ TimeSeries readTimeSeries(const fs::path& csv_path) {
   }
   if (line_number == 0) throw PlotError(csv_path.string() + ": empty file (no header)");
   return series;
+}
+
+TimeSeries readRunTimeSeries(const fs::path& run_dir) {
+  const fs::path h5 = run_dir / "timeseries.h5";
+  if (!fs::exists(h5)) return readTimeSeries(run_dir / "timeseries.csv");
+  try {
+    Hdf5Series s = readHdf5Series(h5);
+    return TimeSeries{std::move(s.names), std::move(s.t), std::move(s.values)};
+  } catch (const Error& e) {
+    throw PlotError(e.what());
+  }
 }
 
 std::vector<PlotSpec> planPlots(const TimeSeries& series, const std::map<std::string, std::string>& units) {
@@ -341,7 +354,7 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
     throw PlotError(text);
   }
   const fs::path run_dir = fs::absolute(run_dir_in);
-  const TimeSeries series = readTimeSeries(run_dir / "timeseries.csv");
+  const TimeSeries series = readRunTimeSeries(run_dir);
 
   // summary.json gives units and events; without it the plots have neither
   nlohmann::json summary = nlohmann::json::object();

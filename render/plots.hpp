@@ -30,6 +30,9 @@ struct TimeSeries {
 
 // Read timeseries.csv; throws PlotError naming the file and line when it is missing or malformed.
 TimeSeries readTimeSeries(const std::filesystem::path& csv_path);
+// A run folder's time series: timeseries.h5 when the run wrote HDF5, else timeseries.csv;
+// PlotError naming the file when neither can be read.
+TimeSeries readRunTimeSeries(const std::filesystem::path& run_dir);
 
 // One panel of a plot: one quantity in one unit against t. Consecutive specs with the same stem
 // form one plot (one PNG): their panels one above the other on one time axis, under a lane of
@@ -70,7 +73,7 @@ struct PlotFile {
   std::string title;
 };
 
-// Read run_dir/timeseries.csv and run_dir/summary.json (units, events) and write one PNG per
+// Read the run's time series (readRunTimeSeries) and run_dir/summary.json (units, events) and write one PNG per
 // planned plot (per stem) as run_dir/plot_NN_<stem>.png. Returns the written files in plan order (empty when
 // nothing is worth plotting). Throws PlotError when the definition is invalid, a file cannot be
 // read, or gnuplot is missing or fails.

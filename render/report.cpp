@@ -346,7 +346,8 @@ fs::path writeReportHtml(const fs::path& run_dir, const std::vector<PlotFile>& p
     h << "<section id=\"video\"><h2>Video</h2>\n<video controls src=\"video.mp4\"></video></section>\n";
   }
   h << "</main>\n<footer><p>Written by Moonpool from " << escapeHtml(summary_path.filename().string())
-    << " and timeseries.csv.</p></footer>\n</body>\n</html>\n";
+    << " and " << (fs::exists(run_dir / "timeseries.h5") ? "timeseries.h5" : "timeseries.csv")
+    << ".</p></footer>\n</body>\n</html>\n";
 
   const fs::path path = run_dir / "report.html";
   const fs::path tmp = run_dir / "report.html.tmp";

@@ -85,7 +85,7 @@ pid_t startCase(const CaseDef& c, const std::filesystem::path& dir, const Runner
   std::vector<std::string> args = {opt.program.string(), "run", c.scene.string(), "--out", dir.string()};
   if (c.seed) args.insert(args.end(), {"--seed", std::to_string(*c.seed)});
   for (const std::string& o : c.overrides) args.insert(args.end(), {"--set", o});
-  args.insert(args.end(), {"--set", "video.enabled=false"});
+  args.insert(args.end(), {"--set", "video.enabled=false", "--timeseries", opt.timeseries});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -159,8 +159,10 @@ CaseResult finishCase(const Running& r, int wait_status, const std::filesystem::
       res.reason = e.what();
     }
   }
-  if (res.status == "completed" && !opt.keep_timeseries)
+  if (res.status == "completed" && !opt.keep_timeseries) {
     std::filesystem::remove(dir / "timeseries.csv");
+    std::filesystem::remove(dir / "timeseries.h5");
+  }
   writeAtomically(dir / "result.json", toJson(res).dump(2) + "\n");
   return res;
 }

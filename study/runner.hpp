@@ -21,7 +21,8 @@ struct RunnerOptions {
   std::filesystem::path program;      // the moonpool executable
   int jobs = 1;                       // cases at once
   double case_timeout = 0.0;          // [s] wall time per case; 0: none
-  bool keep_timeseries = true;        // false: delete timeseries.csv once the case is collected
+  bool keep_timeseries = true;        // false: delete the time series once the case is collected
+  std::string timeseries = "hdf5";    // each case's time-series format (moonpool run --timeseries)
   std::vector<MetricDef> metrics;     // what to collect
   bool criteria = true;
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): stop the children, return

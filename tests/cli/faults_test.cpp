@@ -17,6 +17,8 @@
 #include <sstream>
 #include <thread>
 
+#include "engine/error.hpp"
+#include "engine/timeseries_h5.hpp"
 #include "render/video_writer.hpp"
 
 extern char** environ;
@@ -245,6 +247,52 @@ TEST(Faults, CtrlCStopsCleanlyKeepingWholeRows) {
   const long rows = wholeRows(run / "timeseries.csv");
   EXPECT_GE(rows, 20);
   EXPECT_LT(rows, 6001);
+}
+
+// the whole rows of a timeseries.h5 now (-1 while it cannot be read)
+long h5Rows(const fs::path& file) {
+  try {
+    return static_cast<long>(readHdf5Series(file).t.size());
+  } catch (const Error&) {
+    return -1;
+  }
+}
+
+std::vector<std::string> longHdf5Run(const fs::path& out) {
+  auto args = longRun(out);
+  args.insert(args.end(), {"--timeseries", "hdf5"});
+  return args;
+}
+
+TEST(Faults, DiskFullWithHdf5StopsWithAClearErrorAndKeepsAReadableFile) {
+  const auto dir = freshDir("disk_full_h5");
+  if (const auto why = mountTmpfs(dir, "size=256k"); !why.empty()) GTEST_SKIP() << why;
+  Unmount unmount{dir};
+  const auto run = dir / "mnt" / "run";
+  const auto r = runProgram(longHdf5Run(run));
+  EXPECT_EQ(r.exit_code, 1) << r.stdout_text << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("error: cannot write " + run.string()), std::string::npos) << r.stderr_text;
+  // what the file holds reads back (the chunks written before the disk filled, maybe none)
+  const long rows = h5Rows(run / "timeseries.h5");
+  EXPECT_GE(rows, 0);
+  EXPECT_LT(rows, 6001);
+  const auto s = summaryOf(run);
+  EXPECT_NE(s["status"], "completed");
+}
+
+TEST(Faults, SigkillWithHdf5LeavesTheRowsOfTheLastSummary) {
+  const auto dir = freshDir("sigkill_h5");
+  const auto run = dir / "run";
+  Background p(longHdf5Run(run), dir);
+  // the periodic summary (every 5 s of wall time) flushes the series
+  const auto t0 = std::chrono::steady_clock::now();
+  while (h5Rows(run / "timeseries.h5") < 20 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(p.pid, SIGKILL);
+  EXPECT_EQ(p.wait(), 128 + SIGKILL);
+  const auto s = summaryOf(run);
+  EXPECT_EQ(s["status"], "running");
+  EXPECT_GE(h5Rows(run / "timeseries.h5"), 20);
 }
 
 TEST(Faults, SigkillLeavesReadableRowsAndASummaryNotClaimingCompletion) {

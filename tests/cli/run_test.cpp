@@ -1,13 +1,16 @@
 // The moonpool program end to end: a run writes its results, video and report; a run that
 // cannot encode video still writes its results and says why; a replay renders the same frames;
-// bad input is a clear error with exit code 1.
+// bad input is a clear error with exit code 1; the HDF5 time series gives the same summary, series
+// and plots as the CSV one.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "render/image.hpp"
+#include "render/plots.hpp"
 #include "render/video_writer.hpp"
 
 namespace moonpool {
@@ -64,6 +67,47 @@ TEST(Cli, RunWithoutEncoderKeepsResultsAndSaysWhy) {
   EXPECT_TRUE(std::filesystem::exists(dir / "timeseries.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir / "video.mp4"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, Hdf5TimeSeriesGivesTheSameSummarySeriesAndPlotsAsCsv) {
+  const auto csv = freshDir("series_csv"), h5 = freshDir("series_h5");
+  const std::vector<std::string> run = {MOONPOOL_BINARY, "run", "splash_drop", "--set", "simulation.duration=2",
+                                        "--set", "video.enabled=false", "--out"};
+  auto a = run, b = run;
+  a.push_back(csv.string());
+  b.insert(b.end(), {h5.string(), "--timeseries", "hdf5"});
+  const auto ra = runProgram(a), rb = runProgram(b);
+  ASSERT_EQ(ra.exit_code, 0) << ra.stderr_text;
+  ASSERT_EQ(rb.exit_code, 0) << rb.stderr_text;
+  EXPECT_NE(rb.stdout_text.find("time series: " + (h5 / "timeseries.h5").string()), std::string::npos) << rb.stdout_text;
+  EXPECT_FALSE(std::filesystem::exists(h5 / "timeseries.csv"));
+  nlohmann::json sa = summaryOf(csv), sb = summaryOf(h5);
+  sa.erase("performance");
+  sb.erase("performance");
+  EXPECT_EQ(sa, sb);
+  const render::TimeSeries ta = render::readRunTimeSeries(csv), tb = render::readRunTimeSeries(h5);
+  ASSERT_EQ(ta.names, tb.names);
+  ASSERT_EQ(ta.t.size(), tb.t.size());
+  ASSERT_GT(ta.t.size(), 100u);
+  for (std::size_t r = 0; r < ta.t.size(); ++r) {
+    // the CSV writes t with 12 significant digits (t = steps * dt carries round-off), HDF5 all of them
+    ASSERT_NEAR(ta.t[r], tb.t[r], 1e-12 * std::max(1.0, ta.t[r])) << r;
+    for (std::size_t c = 0; c < ta.names.size(); ++c)  // values: shortest round trip in CSV, so equal
+      ASSERT_TRUE(ta.values[c][r] == tb.values[c][r] || (std::isnan(ta.values[c][r]) && std::isnan(tb.values[c][r])))
+          << ta.names[c] << " row " << r;
+  }
+  // the plots drawn from either are the same images
+  int plots = 0;
+  for (const auto& e : std::filesystem::directory_iterator(csv)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("plot_", 0) != 0) continue;
+    ++plots;
+    ASSERT_TRUE(std::filesystem::exists(h5 / name)) << name;
+    EXPECT_TRUE(render::readPng(e.path().string()).rgba == render::readPng((h5 / name).string()).rgba) << name;
+  }
+  EXPECT_GT(plots, 0);
+  std::filesystem::remove_all(csv);
+  std::filesystem::remove_all(h5);
 }
 
 TEST(Cli, BadInputIsAClearErrorWithExitCodeOne) {

@@ -85,6 +85,7 @@ TEST(Runner, FailingCaseIsRecordedWhileTheOthersFinish) {
   const auto results = runCases(cases, dir, opt);
   // keep_timeseries: false keeps the summary and drops the series of a completed case
   EXPECT_TRUE(fs::exists(caseDir(dir, cases[0].id) / "summary.json"));
+  EXPECT_FALSE(fs::exists(caseDir(dir, cases[0].id) / "timeseries.h5"));
   EXPECT_FALSE(fs::exists(caseDir(dir, cases[0].id) / "timeseries.csv"));
   ASSERT_EQ(results.size(), 3u);
   EXPECT_EQ(results[0].status, "completed") << results[0].reason;
@@ -131,8 +132,10 @@ TEST(Runner, OneJobAndTwoJobsGiveIdenticalResults) {
     EXPECT_EQ(r2[i].status, "completed") << r2[i].reason;
     ASSERT_EQ(r1[i].metrics.size(), r2[i].metrics.size());
     for (const auto& [name, m] : r1[i].metrics) EXPECT_EQ(m.value, r2[i].metrics.at(name).value) << name;
-    // and the time series byte for byte
-    EXPECT_EQ(readText(caseDir(one, cases[i].id) / "timeseries.csv"), readText(caseDir(two, cases[i].id) / "timeseries.csv"));
+    // and the time series byte for byte: HDF5, a study case's default
+    ASSERT_TRUE(fs::exists(caseDir(one, cases[i].id) / "timeseries.h5"));
+    EXPECT_FALSE(fs::exists(caseDir(one, cases[i].id) / "timeseries.csv"));
+    EXPECT_EQ(readText(caseDir(one, cases[i].id) / "timeseries.h5"), readText(caseDir(two, cases[i].id) / "timeseries.h5"));
   }
   // different seeds of a dropped box give the same drop (nothing random in it); the two
   // heights differ

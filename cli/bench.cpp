@@ -312,7 +312,11 @@ int bench(const std::filesystem::path& database, const std::string& only) {
     studyBenchmark();
     return 0;
   }
-  if (!only.empty()) throw Error("bench --only: the sections that run alone are: study");
+  if (only == "r4_table7") {
+    builtinStudyBenchmark("r4_table7");
+    return 0;
+  }
+  if (!only.empty()) throw Error("bench --only: the sections that run alone are: study, r4_table7");
   sceneBenchmarks();
   operationBenchmarks();
   waveBenchmark();

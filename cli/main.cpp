@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "override a scene key: --set environment.gravity=9.80665");
   auto* seed_opt = run_cmd->add_option("--seed", seed, "random seed (replaces simulation.seed)");
   run_cmd->add_flag("--video", run.video, "render video.mp4 even if the scene does not ask for it");
+  run_cmd->add_option("--timeseries", run.timeseries, "time-series format: csv (timeseries.csv, the default) or hdf5 (timeseries.h5)")
+      ->check(CLI::IsMember({"csv", "hdf5"}));
 
   cli::RenderRequest render_req;
   std::string render_dir;
@@ -73,10 +75,26 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--jobs", study_req.jobs, "cases at once (default: the number of cores)");
   study_cmd->add_option("--set", study_req.overrides, "override a key of every case's scene");
   study_cmd->add_option("--only", study_req.only, "run only this case (its id or a prefix of it)");
+  study_cmd->add_option("--timeseries", study_req.timeseries, "each case's time-series format: hdf5 (the default) or csv")
+      ->check(CLI::IsMember({"csv", "hdf5"}));
+  study_cmd->add_flag("--slurm", study_req.slurm, "submit the cases not yet completed to Slurm as one job array");
+  study_cmd->add_flag("--wait", study_req.wait, "with --slurm: wait for the job array, then collect the results");
+  study_cmd->add_option("--partition", study_req.slurm_options.partition, "with --slurm: sbatch --partition");
+  study_cmd->add_option("--time", study_req.slurm_options.time, "with --slurm: time limit per case (sbatch --time)");
+  study_cmd->add_option("--mem", study_req.slurm_options.mem, "with --slurm: memory per case (sbatch --mem)");
+  study_cmd->add_option("--throttle", study_req.slurm_options.throttle, "with --slurm: at most N cases at once (--array=...%N)")
+      ->check(CLI::PositiveNumber);
+  study_cmd->add_option("--sbatch", study_req.slurm_options.sbatch_args,
+                        "with --slurm: a further sbatch option, passed as it is: --sbatch=--account=ocean");
   auto* status_cmd = study_cmd->add_subcommand("status", "what is done, running, failed and left in a study folder");
   status_cmd->add_option("dir", status_dir, "the study folder")->required();
   auto* collect_cmd = study_cmd->add_subcommand("collect", "write a study folder's results again from its cases");
   collect_cmd->add_option("dir", collect_dir, "the study folder")->required();
+  std::string task_list;
+  std::size_t task_index = 0;
+  auto* task_cmd = study_cmd->add_subcommand("task", "one Slurm array task (what --slurm submits; not for direct use)");
+  task_cmd->add_option("case_list", task_list, "the submission's case list")->required();
+  task_cmd->add_option("index", task_index, "the array task's index")->required();
   auto* studies_cmd = app.add_subcommand("studies", "list the built-in studies");
 
   cli::InspectRequest inspect;
@@ -96,7 +114,7 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "run the benchmark scenes and kernels and print figures");
   bench_cmd->add_option("--database", bench_db,
                         "a WAMIT set for the radiation benchmark (default: ../shared's sphere when present)");
-  bench_cmd->add_option("--only", bench_only, "run one section only: study");
+  bench_cmd->add_option("--only", bench_only, "run one section only: study, or r4_table7 (the whole built-in study: long)");
   cli::WeatherRequest weather;
   std::string weather_alpha, weather_out;
   double weather_heading = 0.0;
@@ -141,9 +159,14 @@ int main(int argc, char** argv) {
     }
     if (*status_cmd) return cli::studyStatus(status_dir);
     if (*collect_cmd) return cli::collectStudy(collect_dir);
+    if (*task_cmd) return cli::studyTask(task_list, task_index);
     if (*study_cmd) {
       if (study_req.study.empty()) throw Error("study: name a study file or a built-in study (moonpool studies)");
       if (!study_out.empty()) study_req.out = study_out;
+      if (!study_req.slurm && (study_req.wait || !study_req.slurm_options.partition.empty() ||
+                               !study_req.slurm_options.time.empty() || !study_req.slurm_options.mem.empty() ||
+                               study_req.slurm_options.throttle > 0 || !study_req.slurm_options.sbatch_args.empty()))
+        throw Error("study: --wait, --partition, --time, --mem, --throttle and --sbatch go with --slurm");
       return cli::runStudy(study_req);
     }
     if (*studies_cmd) return cli::listStudies();

@@ -16,6 +16,7 @@
 #include "study/plan.hpp"
 #include "study/report.hpp"
 #include "study/runner.hpp"
+#include "study/slurm_runner.hpp"
 #include "study/store.hpp"
 
 namespace moonpool::cli {
@@ -137,17 +138,36 @@ int runStudy(const StudyRequest& req) {
   opt.keep_timeseries = def.keep_timeseries;
   opt.metrics = def.metrics;
   opt.criteria = def.criteria;
+  opt.timeseries = req.timeseries;
   opt.stop = &g_stop;
+  if (req.slurm && !req.wait) {
+    const study::SlurmSubmission sub = study::submitCases(cases, dir, opt, req.slurm_options);
+    if (sub.job_id.empty()) {
+      std::printf("study %s: all %zu cases are completed in %s: nothing to submit\n", def.name.c_str(), cases.size(),
+                  dir.c_str());
+      return 0;
+    }
+    std::printf("study %s: submitted %zu of %zu cases as Slurm job array %s (case list %s)\n"
+                "  progress: moonpool study status %s\n  when it is done: moonpool study collect %s\n",
+                def.name.c_str(), sub.case_ids.size(), cases.size(), sub.job_id.c_str(), sub.case_list.c_str(),
+                dir.c_str(), dir.c_str());
+    return 0;
+  }
   int already = 0;
   for (const auto& r : recorded(dir, cases)) already += r.status == "completed";
-  std::fprintf(stderr, "study %s (%s): %zu cases (%d done already) on %d jobs into %s\n", def.name.c_str(),
-               file.c_str(), cases.size(), already, opt.jobs, dir.c_str());
+  if (req.slurm)
+    std::fprintf(stderr, "study %s (%s): %zu cases (%d done already) on Slurm into %s\n", def.name.c_str(),
+                 file.c_str(), cases.size(), already, dir.c_str());
+  else
+    std::fprintf(stderr, "study %s (%s): %zu cases (%d done already) on %d jobs into %s\n", def.name.c_str(),
+                 file.c_str(), cases.size(), already, opt.jobs, dir.c_str());
   StudyProgress progress(def.name, already);
   opt.on_tick = [&](int done, int failed, int running, int left) { progress.update(done, failed, running, left); };
 
   std::signal(SIGINT, onStudySignal);
   std::signal(SIGTERM, onStudySignal);
-  const std::vector<study::CaseResult> results = study::runCases(cases, dir, opt);
+  const std::vector<study::CaseResult> results =
+      req.slurm ? study::runCasesOnSlurm(cases, dir, opt, req.slurm_options) : study::runCases(cases, dir, opt);
   progress.finish();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -165,9 +185,16 @@ int collectStudy(const std::filesystem::path& dir) {
   return exitCode(results, false);
 }
 
+int studyTask(const std::filesystem::path& case_list, std::size_t index) {
+  const study::CaseResult r = study::runSlurmTask(case_list, index, selfExe());
+  std::printf("case %s: %s%s%s\n", r.id.c_str(), r.status.c_str(), r.reason.empty() ? "" : ": ", r.reason.c_str());
+  return r.status == "completed" ? 0 : 2;
+}
+
 int studyStatus(const std::filesystem::path& dir) {
   const study::Plan plan = study::readPlan(dir);
-  const bool busy = study::StudyLock::busy(dir);
+  const auto slurm = study::slurmTaskStates(dir);
+  const bool busy = study::StudyLock::busy(dir) || !slurm.empty();
   int completed = 0, failed = 0, running = 0, left = 0;
   double wall = 0.0;
   std::vector<std::string> failures, in_flight;
@@ -189,6 +216,7 @@ int studyStatus(const std::filesystem::path& dir) {
   std::printf("%s: %zu cases: %d completed, %d failed, %d running, %d left%s\n", dir.c_str(), plan.cases.size(),
               completed, failed, running, left, busy ? "" : " (no study is running here)");
   if (completed) std::printf("  completed cases took %.1f s of wall time each on average\n", wall / completed);
+  for (const auto& [state, n] : slurm) std::printf("  Slurm: %d task%s %s\n", n, n == 1 ? "" : "s", state.c_str());
   for (const auto& f : failures) std::printf("  failed %s\n", f.c_str());
   for (const auto& r : in_flight) std::printf("  running %s\n", r.c_str());
   return 0;
@@ -246,8 +274,9 @@ void studyBenchmark() {
   }
   const auto t0 = std::chrono::steady_clock::now();
   for (const study::CaseDef& c : cases) {
+    // as the study runs it: no video, the time series in HDF5
     std::vector<std::string> argv = {program.string(), "run", c.scene.string(), "--out", (tmp / "alone" / c.id).string(),
-                                     "--seed", std::to_string(*c.seed), "--set", "video.enabled=false"};
+                                     "--seed", std::to_string(*c.seed), "--set", "video.enabled=false", "--timeseries", "hdf5"};
     for (const std::string& o : c.overrides) argv.insert(argv.end(), {"--set", o});
     const render::ProgramResult r = render::runProgram(argv);
     if (r.exit_code != 0) throw Error("bench: splash_drop alone failed: " + r.stderr_text);
@@ -274,7 +303,47 @@ void studyBenchmark() {
   std::printf("  alone %.3f s a case, in a study %.3f s a case (results and report included): overhead %+.3f s "
               "(%+.1f %%) a case\n",
               alone / n, in_study / n, per_case, 100.0 * per_case / (alone / n));
+  const bool met = per_case < 0.2 || per_case < 0.02 * alone / n;
+  std::printf("  target (under 2 %% or 0.2 s a case): %s\n", met ? "met" : "NOT met");
   std::fflush(stdout);
+}
+
+void builtinStudyBenchmark(const std::string& name) {
+  const auto file = study::resolveStudy(name);
+  const study::StudyDef def = study::loadStudy(file);
+  const std::vector<study::CaseDef> cases = study::expandCases(def);
+  const auto tmp = std::filesystem::temp_directory_path() / ("moonpool-bench-" + name + "-" + std::to_string(::getpid()));
+  study::RunnerOptions opt;
+  opt.program = selfExe();
+  opt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.case_timeout = def.case_timeout;
+  opt.keep_timeseries = def.keep_timeseries;
+  opt.metrics = def.metrics;
+  opt.criteria = def.criteria;
+  std::printf("built-in study %s: %zu cases of %s on %d jobs (this machine's cores)\n", name.c_str(), cases.size(),
+              def.scene.c_str(), opt.jobs);
+  std::fflush(stdout);
+  StudyProgress progress(name, 0);
+  opt.on_tick = [&](int done, int failed, int running, int left) { progress.update(done, failed, running, left); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto results = study::runCases(cases, tmp, opt);
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  int completed = 0;
+  double case_wall = 0.0, simulated = 0.0;
+  for (const auto& r : results) {
+    if (r.status != "completed") continue;
+    ++completed;
+    case_wall += r.wall_time_s;
+    simulated += r.simulated_time_s;
+  }
+  std::filesystem::remove_all(tmp);
+  std::printf("  wall time %.0f s (%s) for %d of %zu cases completed; a case %.0f s of wall time on average for "
+              "%.0f s simulated\n",
+              wall, clock(wall).c_str(), completed, cases.size(), completed ? case_wall / completed : 0.0,
+              completed ? simulated / completed : 0.0);
+  std::fflush(stdout);
+  if (completed != static_cast<int>(cases.size())) throw Error("bench: " + name + ": not every case completed");
 }
 
 }  // namespace moonpool::cli

@@ -16,6 +16,7 @@ add_library(moonpool_study
   plan.cpp
   report.cpp
   runner.cpp
+  slurm_runner.cpp
   store.cpp
   study_def.cpp
   weather_plots.cpp

@@ -11,19 +11,33 @@
 
 namespace moonpool::study {
 
+nlohmann::ordered_json caseToJson(const CaseDef& c) {
+  using nlohmann::ordered_json;
+  ordered_json params = ordered_json::array();
+  for (const auto& [k, v] : c.params) params.push_back({k, v});
+  return {{"id", c.id},
+          {"scene", std::filesystem::absolute(c.scene).string()},
+          {"overrides", c.overrides},
+          {"seed", c.seed ? ordered_json(*c.seed) : ordered_json(nullptr)},
+          {"cell", c.cell},
+          {"params", params}};
+}
+
+CaseDef caseFromJson(const nlohmann::json& c) {
+  CaseDef d;
+  d.id = c.at("id").get<std::string>();
+  d.scene = c.at("scene").get<std::string>();
+  d.overrides = c.at("overrides").get<std::vector<std::string>>();
+  if (!c.at("seed").is_null()) d.seed = c.at("seed").get<unsigned long long>();
+  d.cell = c.at("cell").get<std::string>();
+  for (const auto& kv : c.at("params")) d.params.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+  return d;
+}
+
 void writePlan(const std::filesystem::path& dir, const Plan& plan) {
   using nlohmann::ordered_json;
   ordered_json cases = ordered_json::array();
-  for (const CaseDef& c : plan.cases) {
-    ordered_json params = ordered_json::array();
-    for (const auto& [k, v] : c.params) params.push_back({k, v});
-    cases.push_back({{"id", c.id},
-                     {"scene", std::filesystem::absolute(c.scene).string()},
-                     {"overrides", c.overrides},
-                     {"seed", c.seed ? ordered_json(*c.seed) : ordered_json(nullptr)},
-                     {"cell", c.cell},
-                     {"params", params}});
-  }
+  for (const CaseDef& c : plan.cases) cases.push_back(caseToJson(c));
   const ordered_json j = {{"study_file", std::filesystem::absolute(plan.study_file).string()},
                           {"sets", plan.sets},
                           {"cases", cases}};
@@ -46,16 +60,7 @@ Plan readPlan(const std::filesystem::path& dir) {
     Plan p;
     p.study_file = j.at("study_file").get<std::string>();
     p.sets = j.at("sets").get<std::vector<std::string>>();
-    for (const auto& c : j.at("cases")) {
-      CaseDef d;
-      d.id = c.at("id").get<std::string>();
-      d.scene = c.at("scene").get<std::string>();
-      d.overrides = c.at("overrides").get<std::vector<std::string>>();
-      if (!c.at("seed").is_null()) d.seed = c.at("seed").get<unsigned long long>();
-      d.cell = c.at("cell").get<std::string>();
-      for (const auto& kv : c.at("params")) d.params.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
-      p.cases.push_back(std::move(d));
-    }
+    for (const auto& c : j.at("cases")) p.cases.push_back(caseFromJson(c));
     return p;
   } catch (const std::exception& e) {
     throw Error(file.string() + ": unreadable: " + e.what());

@@ -5,6 +5,7 @@
 // DIR/.lock is held (flock) by the one process running or collecting the study.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct Plan {
 };
 
 void writePlan(const std::filesystem::path& dir, const Plan& plan);
+// one case as study.json records it, and back (the scene made absolute); fromJson throws
+// nlohmann::json's exceptions on a malformed record
+nlohmann::ordered_json caseToJson(const CaseDef& c);
+CaseDef caseFromJson(const nlohmann::json& j);
 // throws Error when DIR holds no readable study.json
 Plan readPlan(const std::filesystem::path& dir);
 

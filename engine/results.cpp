@@ -194,10 +194,11 @@ void RunOutput::describeScene(std::string description, std::vector<SummaryItem> 
 void RunOutput::writeSummary(const RunStatus& status_in, const std::vector<SummaryItem>& items) {
   using nlohmann::ordered_json;
   RunStatus status = status_in;
-  // the HDF5 rows so far go to disk first: the summary never counts rows the file does not hold
-  if (h5_ && write_error_.empty()) {
+  // a final summary: the HDF5 file is finished first, so that "completed" never stands beside a
+  // series that lacks its last rows
+  if (h5_ && write_error_.empty() && status.state != "running") {
     try {
-      h5_->flush();
+      h5_->finish();
     } catch (const Error& e) {
       write_error_ = e.what();
     }

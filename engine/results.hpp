@@ -2,8 +2,9 @@
 // Run results on disk, written so that nothing is lost:
 // - the time series, in one of two formats: timeseries.csv (column t [s] then one column per
 //   channel; every row is flushed as written, so a run that is killed leaves a readable series up
-//   to its last row) or timeseries.h5 (engine/timeseries_h5.hpp: flushed a chunk at a time and at
-//   every summary, so a run that is killed leaves the rows up to its last summary);
+//   to its last row) or timeseries.h5 (engine/timeseries_h5.hpp: written and flushed a chunk of
+//   512 rows at a time, so a run that is killed leaves every whole chunk; finished before the
+//   final summary);
 // - summary.json: written atomically (temporary file, then rename) at the start (status
 //   "running"), every few seconds of wall time, and at the end (status "completed" or "stopped"
 //   with the reason). Everything in it but the "performance" block is a function of the scene,

@@ -13,10 +13,20 @@ namespace {
 
 static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is held as int64_t");
 
-constexpr hsize_t kChunkRows = 4096;
+// rows a chunk: each is written (and the file flushed) once, when it is full, because a part chunk
+// written again later takes new space in the file and the old is not reused
+constexpr hsize_t kChunkRows = 512;
 
-// HDF5 prints its error stack on stderr by default; we report errors ourselves
-void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// HDF5 prints its error stack on stderr by default; we report errors ourselves. Nor does it
+// close its files at exit: after a failed write (disk full) that second close crashes inside
+// the library, and every file was closed or left as its last flush wrote it anyway.
+void quiet() {
+  static const bool once = [] {
+    H5dont_atexit();
+    return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0;
+  }();
+  (void)once;
+}
 
 // closes an HDF5 id on scope exit
 struct Id {
@@ -83,7 +93,7 @@ Hdf5SeriesWriter::Hdf5SeriesWriter(const std::filesystem::path& file, const std:
 
 Hdf5SeriesWriter::~Hdf5SeriesWriter() {
   try {
-    flush();
+    finish();
   } catch (const Error&) {
     // the error was reported by the append or flush that met it first
   }
@@ -95,10 +105,10 @@ void Hdf5SeriesWriter::append(double t, const double* values) {
   const std::size_t n = datasets_.size() - 1;
   for (std::size_t i = 0; i < n; ++i) buffer_[i].push_back(values[i]);
   buffer_[n].push_back(t);
-  if (buffer_[n].size() >= kChunkRows) flush();
+  if (buffer_[n].size() >= kChunkRows) finish();
 }
 
-void Hdf5SeriesWriter::flush() {
+void Hdf5SeriesWriter::finish() {
   const hsize_t rows = buffer_.back().size();
   if (rows == 0 || file_id_ < 0) return;
   const hsize_t start = static_cast<hsize_t>(on_disk_), end = start + rows;

@@ -1,10 +1,10 @@
 #pragma once
 // A run's time series as HDF5 (timeseries.h5): dataset /t [s] and one dataset per channel under
 // /channels (in channel order, the link creation order), each a float64 vector with its unit as
-// the string attribute "unit", chunked (4096 rows) and compressed (shuffle + deflate 4).
+// the string attribute "unit", chunked (512 rows) and compressed (shuffle + deflate 4).
 // The file is written in HDF5's single-writer/multiple-reader mode: rows are buffered and written
-// a chunk at a time or at flush(), and after each write the file on disk is consistent, so a run
-// killed outright leaves the rows up to its last flush. Such a file keeps HDF5's "open for
+// a whole chunk at a time (the last part chunk by finish()), the file flushed after each, so a
+// run killed outright leaves every whole chunk of rows it filled. Such a file keeps HDF5's "open for
 // writing" mark: open it as a SWMR reader (readHdf5Series does; h5py: swmr=True) or clear the mark
 // with `h5clear -s` first. The whole rows are those every dataset holds (a
 // writer killed in the middle of a flush may leave the datasets of unequal length).
@@ -28,8 +28,9 @@ class Hdf5SeriesWriter {
   // buffer one row (one value per channel); writes a chunk when the buffer is full. Error when
   // the write fails (disk full): the file then holds the rows of the last successful write.
   void append(double t, const double* values);
-  // write the buffered rows and flush the file; Error as for append
-  void flush();
+  // write the buffered rows (the last, part chunk) and flush the file; Error as for append.
+  // Rows appended after it go on filling (and rewrite) that part chunk.
+  void finish();
   long rowsOnDisk() const { return on_disk_; }
 
  private:

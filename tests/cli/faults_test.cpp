@@ -280,19 +280,21 @@ TEST(Faults, DiskFullWithHdf5StopsWithAClearErrorAndKeepsAReadableFile) {
   EXPECT_NE(s["status"], "completed");
 }
 
-TEST(Faults, SigkillWithHdf5LeavesTheRowsOfTheLastSummary) {
+TEST(Faults, SigkillWithHdf5LeavesItsWholeChunks) {
   const auto dir = freshDir("sigkill_h5");
   const auto run = dir / "run";
   Background p(longHdf5Run(run), dir);
-  // the periodic summary (every 5 s of wall time) flushes the series
+  // the series is written a chunk of 512 rows at a time
   const auto t0 = std::chrono::steady_clock::now();
-  while (h5Rows(run / "timeseries.h5") < 20 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+  while (h5Rows(run / "timeseries.h5") < 512 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   kill(p.pid, SIGKILL);
   EXPECT_EQ(p.wait(), 128 + SIGKILL);
   const auto s = summaryOf(run);
   EXPECT_EQ(s["status"], "running");
-  EXPECT_GE(h5Rows(run / "timeseries.h5"), 20);
+  const long rows = h5Rows(run / "timeseries.h5");
+  EXPECT_GE(rows, 512);
+  EXPECT_EQ(rows % 512, 0);  // whole chunks only
 }
 
 TEST(Faults, SigkillLeavesReadableRowsAndASummaryNotClaimingCompletion) {

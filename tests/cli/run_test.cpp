@@ -88,7 +88,7 @@ TEST(Cli, Hdf5TimeSeriesGivesTheSameSummarySeriesAndPlotsAsCsv) {
   const render::TimeSeries ta = render::readRunTimeSeries(csv), tb = render::readRunTimeSeries(h5);
   ASSERT_EQ(ta.names, tb.names);
   ASSERT_EQ(ta.t.size(), tb.t.size());
-  ASSERT_GT(ta.t.size(), 100u);
+  ASSERT_EQ(ta.t.size(), 41u);  // 2 s every 0.05 s
   for (std::size_t r = 0; r < ta.t.size(); ++r) {
     // the CSV writes t with 12 significant digits (t = steps * dt carries round-off), HDF5 all of them
     ASSERT_NEAR(ta.t[r], tb.t[r], 1e-12 * std::max(1.0, ta.t[r])) << r;

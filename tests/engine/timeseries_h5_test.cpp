@@ -65,7 +65,7 @@ std::string output(const std::vector<std::string>& argv) { return render::runPro
 
 TEST(TimeSeriesH5, RoundTripKeepsValuesUnitsAndOrder) {
   const auto dir = freshDir("roundtrip");
-  const long rows = 10000;  // two whole chunks of 4096 rows and a part chunk
+  const long rows = 10000;  // 19 whole chunks of 512 rows and a part chunk
   {
     Hdf5SeriesWriter w(dir / "timeseries.h5", kNames, kUnits);
     writeRows(w, 0, rows);
@@ -93,17 +93,17 @@ TEST(TimeSeriesH5, KilledWriterLeavesTheRowsOfItsLastFlush) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     auto* w = new Hdf5SeriesWriter(dir / "timeseries.h5", kNames, kUnits);
-    writeRows(*w, 0, 5000);  // a chunk written on its own, the rest by the flush
-    w->flush();
-    writeRows(*w, 5000, 5300);  // buffered only
+    writeRows(*w, 0, 1000);  // a chunk of 512 rows written on its own, the rest by finish()
+    w->finish();
+    writeRows(*w, 1000, 1300);  // 300 rows: buffered only
     raise(SIGKILL);
   }
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
   const Hdf5Series s = readHdf5Series(dir / "timeseries.h5");
-  ASSERT_EQ(s.t.size(), 5000u);
-  EXPECT_TRUE(sameBits(s.values[1][4999], value(4999, 1)));
+  ASSERT_EQ(s.t.size(), 1000u);
+  EXPECT_TRUE(sameBits(s.values[1][999], value(999, 1)));
   fs::remove_all(dir);
 }
 

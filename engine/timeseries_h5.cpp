@@ -59,7 +59,7 @@ Hdf5SeriesWriter::Hdf5SeriesWriter(const std::filesystem::path& file, const std:
   errno = 0;
   file_id_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
   if (file_id_ < 0) fail("cannot create the file");
-  // channels in creation order; no modification times, so that equal runs give equal files
+  // channels in creation order; no modification times
   Id gcpl{H5Pcreate(H5P_GROUP_CREATE), H5Pclose};
   H5Pset_link_creation_order(gcpl.id, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
   H5Pset_obj_track_times(gcpl.id, false);

@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "engine/timeseries_h5.hpp"
 #include "render/video_writer.hpp"
 #include "study/runner.hpp"
 #include "study/store.hpp"
@@ -132,10 +133,16 @@ TEST(Runner, OneJobAndTwoJobsGiveIdenticalResults) {
     EXPECT_EQ(r2[i].status, "completed") << r2[i].reason;
     ASSERT_EQ(r1[i].metrics.size(), r2[i].metrics.size());
     for (const auto& [name, m] : r1[i].metrics) EXPECT_EQ(m.value, r2[i].metrics.at(name).value) << name;
-    // and the time series byte for byte: HDF5, a study case's default
+    // and the time series value for value: HDF5, a study case's default (the file's bytes are
+    // not: HDF5 lays out its metadata in the order it flushes it)
     ASSERT_TRUE(fs::exists(caseDir(one, cases[i].id) / "timeseries.h5"));
     EXPECT_FALSE(fs::exists(caseDir(one, cases[i].id) / "timeseries.csv"));
-    EXPECT_EQ(readText(caseDir(one, cases[i].id) / "timeseries.h5"), readText(caseDir(two, cases[i].id) / "timeseries.h5"));
+    const Hdf5Series a = readHdf5Series(caseDir(one, cases[i].id) / "timeseries.h5");
+    const Hdf5Series b = readHdf5Series(caseDir(two, cases[i].id) / "timeseries.h5");
+    EXPECT_EQ(a.names, b.names);
+    EXPECT_EQ(a.t, b.t);
+    EXPECT_EQ(a.values, b.values);  // no NaN in a dropped box's channels
+    EXPECT_GT(a.t.size(), 1u);
   }
   // different seeds of a dropped box give the same drop (nothing random in it); the two
   // heights differ

@@ -123,7 +123,7 @@ target_compile_definitions(study_runner_test PRIVATE MOONPOOL_BINARY="$<TARGET_F
 add_dependencies(study_runner_test moonpool)
 # through a Slurm controller (study/slurm/node.sh; .ci/run starts one): some ten tiny cases as
 # job arrays and a task Slurm kills at its one-minute limit, about 2 minutes
-moonpool_test(study/slurm_runner_test.cpp LIBS moonpool_study LABELS long slurm)
+moonpool_test(study/slurm_runner_test.cpp LIBS moonpool_study LABELS long)
 target_link_libraries(study_slurm_runner_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(study_slurm_runner_test PRIVATE MOONPOOL_BINARY="$<TARGET_FILE:moonpool>")
 add_dependencies(study_slurm_runner_test moonpool)

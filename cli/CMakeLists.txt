@@ -3,6 +3,7 @@ add_executable(moonpool
   bench.cpp
   hydro_command.cpp
   hydro_solve.cpp
+  operability.cpp
   progress.cpp
   run.cpp
   study.cpp

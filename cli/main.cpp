@@ -10,6 +10,7 @@
 #include "cli/bench.hpp"
 #include "cli/hydro_command.hpp"
 #include "cli/hydro_solve.hpp"
+#include "cli/operability.hpp"
 #include "cli/run.hpp"
 #include "cli/study.hpp"
 #include "cli/weather.hpp"
@@ -78,6 +79,8 @@ int main(int argc, char** argv) {
   auto* collect_cmd = study_cmd->add_subcommand("collect", "write a study folder's results again from its cases");
   collect_cmd->add_option("dir", collect_dir, "the study folder")->required();
   auto* studies_cmd = app.add_subcommand("studies", "list the built-in studies");
+  cli::OperabilityRequest operability_req;
+  auto* operability_cmd = cli::addOperabilityCommand(app, operability_req);
 
   cli::InspectRequest inspect;
   std::string inspect_file, inspect_csv;
@@ -146,6 +149,7 @@ int main(int argc, char** argv) {
       if (!study_out.empty()) study_req.out = study_out;
       return cli::runStudy(study_req);
     }
+    if (*operability_cmd) return cli::runOperability(operability_req);
     if (*studies_cmd) return cli::listStudies();
     if (*scenes_cmd) return cli::listScenes();
     if (*inspect_cmd) {

@@ -11,6 +11,8 @@ add_library(moonpool_study
   matrix.cpp
   metocean_record.cpp
   operability_def.cpp
+  operability_report.cpp
+  operability_run.cpp
   operability_search.cpp
   operability_table.cpp
   plan.cpp

@@ -132,9 +132,9 @@ std::vector<SearchCase> OperabilitySearch::nextRound() {
   return round;
 }
 
-OperabilitySearch::Verdict OperabilitySearch::judge(const std::vector<const CaseResult*>& seeds) const {
+OperabilitySearch::Verdict OperabilitySearch::judge(const std::vector<const SearchResult*>& seeds) const {
   Verdict v;
-  for (const CaseResult* r : seeds) {
+  for (const SearchResult* r : seeds) {
     if (!r->ran) {
       v.error = r->error.empty() ? "a case did not run" : r->error;
       return v;
@@ -149,7 +149,7 @@ OperabilitySearch::Verdict OperabilitySearch::judge(const std::vector<const Case
     const double sign = crit.upper ? 1.0 : -1.0;
     // oriented so that larger is worse; a value nothing sampled (NaN) fails
     std::vector<double> o;
-    for (const CaseResult* r : seeds) o.push_back(std::isnan(r->worst[c]) ? INFINITY : sign * r->worst[c]);
+    for (const SearchResult* r : seeds) o.push_back(std::isnan(r->worst[c]) ? INFINITY : sign * r->worst[c]);
     double stat = kNaN;
     switch (def_.combine.kind) {
       case SeedCombination::Kind::All: stat = *std::max_element(o.begin(), o.end()); break;
@@ -172,14 +172,14 @@ OperabilitySearch::Verdict OperabilitySearch::judge(const std::vector<const Case
   return v;
 }
 
-void OperabilitySearch::consume(const std::vector<SearchCase>& round, const std::vector<CaseResult>& results) {
+void OperabilitySearch::consume(const std::vector<SearchCase>& round, const std::vector<SearchResult>& results) {
   if (results.size() != round.size())
     throw Error("operability search: " + std::to_string(results.size()) + " results for a round of " +
                 std::to_string(round.size()) + " cases");
   ++rounds_;
   cases_run_ += round.size();
   // group each (cell, level)'s seeds
-  std::vector<std::vector<std::vector<const CaseResult*>>> by_level(cells_.size());
+  std::vector<std::vector<std::vector<const SearchResult*>>> by_level(cells_.size());
   for (std::size_t i = 0; i < round.size(); ++i) {
     const SearchCase& sc = round[i];
     auto& levels = by_level.at(sc.cell);

@@ -67,7 +67,7 @@ struct SearchCase {
   std::uint64_t seed = 0;
 };
 
-struct CaseResult {
+struct SearchResult {
   bool ran = true;            // false: the case crashed, diverged or timed out
   std::string error;          // why, when it did not run
   std::vector<double> worst;  // the case's worst value per criterion, in SearchDef::criteria order
@@ -81,7 +81,7 @@ class OperabilitySearch {
   // the next round: every open cell's next levels, each with every seed; empty when done
   std::vector<SearchCase> nextRound();
   // results[i] belongs to round[i], the round nextRound() returned
-  void consume(const std::vector<SearchCase>& round, const std::vector<CaseResult>& results);
+  void consume(const std::vector<SearchCase>& round, const std::vector<SearchResult>& results);
 
   // the table (valid when done())
   std::vector<OperabilityCell> cells() const;
@@ -106,7 +106,7 @@ class OperabilitySearch {
     std::size_t cases = 0;
     bool started = false;
   };
-  Verdict judge(const std::vector<const CaseResult*>& seeds) const;
+  Verdict judge(const std::vector<const SearchResult*>& seeds) const;
   std::vector<std::size_t> pendingLevels(const Cell& c) const;
 
   SearchDef def_;
@@ -116,7 +116,7 @@ class OperabilitySearch {
 };
 
 // Drive a search to its end: run_round gets each round and returns its results in order.
-using RoundRunner = std::function<std::vector<CaseResult>(const std::vector<SearchCase>&)>;
+using RoundRunner = std::function<std::vector<SearchResult>(const std::vector<SearchCase>&)>;
 std::vector<OperabilityCell> runOperabilitySearch(OperabilitySearch& search, const RoundRunner& run_round);
 
 }  // namespace moonpool::study

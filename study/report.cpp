@@ -166,7 +166,7 @@ std::vector<PlotDef> reportPlots(const StudyDef& def, const std::vector<CaseDef>
 }
 
 StudyReport writeReport(const StudyDef& def, const std::vector<CaseDef>& cases, const std::vector<CaseResult>& results,
-                        const fs::path& dir) {
+                        const fs::path& dir, const std::string& sections) {
   StudyReport rep;
   rep.path = dir / "report.html";
   const std::vector<Aggregate> cells = aggregate(cases, results);
@@ -199,6 +199,7 @@ StudyReport writeReport(const StudyDef& def, const std::vector<CaseDef>& cases, 
         << fmt(c.ratio) << "</td><td>" << escapeHtml(c.ref->source) << "</td></tr>\n";
     h << "</table>\n";
   }
+  h << sections;
   for (const TableDef& t : def.tables) {
     h << "<h2>Table " << escapeHtml(t.name) << "</h2>\n<p><a href=\"tables/" << escapeHtml(t.name) << ".csv\">"
       << escapeHtml(t.name) << ".csv</a></p>\n"

@@ -24,8 +24,9 @@ struct StudyReport {
 std::vector<PlotDef> reportPlots(const StudyDef& def, const std::vector<CaseDef>& cases);
 
 // Write report.html (atomically) after writeResults() wrote the tables; throws Error when it
-// cannot be written. A missing gnuplot costs the plots only.
+// cannot be written. A missing gnuplot costs the plots only. sections: HTML placed after the
+// counts and published figures (the operability section).
 StudyReport writeReport(const StudyDef& def, const std::vector<CaseDef>& cases, const std::vector<CaseResult>& results,
-                        const std::filesystem::path& dir);
+                        const std::filesystem::path& dir, const std::string& sections = {});
 
 }  // namespace moonpool::study

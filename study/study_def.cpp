@@ -359,6 +359,7 @@ StudyDef loadStudy(const std::filesystem::path& file, const std::vector<std::str
     p.finish();
     def.references.push_back(std::move(rd));
   }
+  def.operability = readOperability(r);
   r.finish();
   return def;
 }

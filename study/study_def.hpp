@@ -11,6 +11,7 @@
 
 #include "scenes/scene_tree.hpp"
 #include "study/expression.hpp"
+#include "study/operability_def.hpp"
 
 namespace moonpool::study {
 
@@ -91,6 +92,7 @@ struct StudyDef {
   std::vector<ReferenceDef> references;
   double case_timeout = 0.0;           // [s] wall time per case; 0: none
   bool keep_timeseries = true;         // false: delete each case's time series once collected
+  std::optional<OperabilityDef> operability;  // `operability:` (docs/operability.md)
 };
 
 // Read and validate; throws Error on the first problem. extra_overrides (--set) are appended

@@ -39,7 +39,7 @@ SearchDef baseDef() {
 template <class F>
 std::vector<OperabilityCell> search(OperabilitySearch& s, F value) {
   return runOperabilitySearch(s, [&](const std::vector<SearchCase>& round) {
-    std::vector<CaseResult> out;
+    std::vector<SearchResult> out;
     for (const SearchCase& c : round) out.push_back({true, "", value(c)});
     return out;
   });
@@ -154,7 +154,7 @@ TEST(OperabilitySearch, GoverningCriterionAndMinimumCriteria) {
   d.criteria = {{"max_elevation", true, 2.5}, {"min_clearance", false, 2.0}};
   OperabilitySearch s(d);
   const auto cells = runOperabilitySearch(s, [](const std::vector<SearchCase>& round) {
-    std::vector<CaseResult> out;
+    std::vector<SearchResult> out;
     for (const SearchCase& c : round) out.push_back({true, "", {c.hs_m, 5.0 - c.hs_m}});
     return out;
   });
@@ -175,7 +175,7 @@ TEST(OperabilitySearch, CaseThatDoesNotRunFailsItsLevelWithTheReason) {
   d.heading_deg = {90.0};
   OperabilitySearch s(d);
   const auto cells = runOperabilitySearch(s, [](const std::vector<SearchCase>& round) {
-    std::vector<CaseResult> out;
+    std::vector<SearchResult> out;
     for (const SearchCase& c : round) {
       if (c.hs_m > 3.0) out.push_back({false, "diverged at t = 12 s", {}});
       else out.push_back({true, "", {0.0}});
@@ -198,7 +198,7 @@ TEST(OperabilitySearch, InvalidDefinitionAndWrongResults) {
   OperabilitySearch s(baseDef());
   const auto round = s.nextRound();
   EXPECT_THROW(s.consume(round, {}), Error);
-  std::vector<CaseResult> two(round.size(), CaseResult{true, "", {1.0, 2.0}});
+  std::vector<SearchResult> two(round.size(), SearchResult{true, "", {1.0, 2.0}});
   EXPECT_THROW(s.consume(round, two), Error);
 }
 

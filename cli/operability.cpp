@@ -1,0 +1,201 @@
+#include "cli/operability.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "engine/error.hpp"
+#include "study/catalog.hpp"
+#include "study/operability_report.hpp"
+#include "study/operability_run.hpp"
+#include "study/plan.hpp"
+#include "study/report.hpp"
+#include "study/runner.hpp"
+#include "study/store.hpp"
+
+namespace moonpool::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+extern "C" void onOperabilitySignal(int) { g_stop.store(true); }
+
+fs::path selfExe() {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) throw Error("cannot find the moonpool program (/proc/self/exe)");
+  self[n] = '\0';
+  return self;
+}
+
+std::string clock(double s) {
+  const long t = static_cast<long>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+// a round's cases done / failed / left with elapsed time and time to go, as `moonpool study`
+// shows them: a live line on a terminal, a plain line every 10 s otherwise
+class RoundProgress {
+ public:
+  RoundProgress(std::string name, std::size_t round, int already)
+      : name_(std::move(name)), round_(round), already_(already), tty_(isatty(2)) {}
+  void update(int done, int failed, int running, int left) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (!tty_ && wall - last_ < 10.0) return;
+    last_ = wall;
+    const int ran = done - already_ + failed;
+    const std::string eta = ran > 0 ? clock(wall / ran * (left + running)) : "?";
+    std::fprintf(stderr, "%soperability %s round %zu: %d done, %d failed, %d running, %d left, %s elapsed, %s to go%s",
+                 tty_ ? "\r" : "", name_.c_str(), round_, done, failed, running, left, clock(wall).c_str(), eta.c_str(),
+                 tty_ ? "\033[K" : "\n");
+    shown_ = true;
+  }
+  void finish() {
+    if (tty_ && shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::string name_;
+  std::size_t round_;
+  int already_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double last_ = 0.0;
+  bool shown_ = false;
+};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+CLI::App* addOperabilityCommand(CLI::App& app, OperabilityRequest& req) {
+  auto* cmd = app.add_subcommand(
+      "operability", "the largest Hs allowed per Tp and heading, searched from a study's operability: block (docs/operability.md)");
+  cmd->add_option("study", req.study, "study file with an operability: block, or the name of a built-in study")->required();
+  cmd->add_option("--out", req.out, "study folder (default studies/<study>/); a second run resumes there");
+  cmd->add_option("--jobs", req.jobs, "cases at once (default: the number of cores)");
+  cmd->add_option("--set", req.overrides, "override a key of every case's scene");
+  return cmd;
+}
+
+int runOperability(const OperabilityRequest& req) {
+  const fs::path file = study::resolveStudy(req.study);
+  const study::StudyDef def = study::loadStudy(file, req.overrides);
+  const study::OperabilityStudy s = study::prepareOperability(def);
+  const fs::path dir = req.out.empty() ? fs::path("studies") / def.name : fs::path(req.out);
+  study::StudyLock lock(dir);
+
+  study::RunnerOptions opt;
+  opt.program = selfExe();
+  opt.jobs = req.jobs > 0 ? req.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.case_timeout = s.def.case_timeout;
+  opt.keep_timeseries = s.def.keep_timeseries;
+  opt.metrics = s.def.metrics;
+  opt.criteria = s.def.criteria;
+  opt.stop = &g_stop;
+  const study::SearchDef& sd = s.search;
+  std::fprintf(stderr,
+               "operability %s (%s): %zu Tp x %zu headings, Hs %s-%s m in steps of %s m, %zu seeds (%s), on %d jobs "
+               "into %s\n",
+               def.name.c_str(), file.c_str(), sd.tp_s.size(), sd.heading_deg.size(), fmt(sd.hs_min_m).c_str(),
+               fmt(sd.hs_max_m).c_str(), fmt(sd.tolerance_m).c_str(), sd.seeds.size(), sd.combine.describe().c_str(),
+               opt.jobs, dir.c_str());
+
+  // the plan grows round by round, so that `study status` and `study collect` see every case
+  std::vector<study::CaseDef> planned;
+  std::set<std::string> planned_ids;
+  std::unique_ptr<RoundProgress> progress;
+  std::size_t read_back = 0, ran_now = 0;
+  const auto on_round = [&](std::size_t round, const std::vector<study::CaseDef>& cases) {
+    for (const study::CaseDef& c : cases)
+      if (planned_ids.insert(c.id).second) planned.push_back(c);
+    study::writePlan(dir, {file, req.overrides, planned});
+    int already = 0;
+    for (const study::CaseDef& c : cases) already += study::readResult(dir, c).status == "completed";
+    std::fprintf(stderr, "operability %s round %zu: %zu cases (%d done already)\n", def.name.c_str(), round,
+                 cases.size(), already);
+    progress = std::make_unique<RoundProgress>(def.name, round, already);
+  };
+  // every round goes to this one function: the local runner (Slurm comes the same way)
+  const study::CaseBatchRunner run_batch = [&](const std::vector<study::CaseDef>& cases) {
+    std::vector<bool> before;
+    for (const study::CaseDef& c : cases) before.push_back(study::readResult(dir, c).status == "completed");
+    opt.on_tick = [&](int done, int failed, int running, int left) { progress->update(done, failed, running, left); };
+    std::vector<study::CaseResult> results = study::runCases(cases, dir, opt);
+    progress->finish();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      if (before[i]) ++read_back;
+      else if (results[i].status == "completed" || results[i].status == "failed") ++ran_now;
+    }
+    return results;
+  };
+
+  std::signal(SIGINT, onOperabilitySignal);
+  std::signal(SIGTERM, onOperabilitySignal);
+  const study::OperabilityRun run = study::runOperability(s, dir, run_batch, on_round);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  // the folder's results from what is on disk: interrupted cases count as not run
+  std::vector<study::CaseResult> recorded;
+  int failed = 0;
+  for (const study::CaseDef& c : run.cases) {
+    recorded.push_back(study::readResult(dir, c));
+    failed += recorded.back().status == "failed";
+  }
+  study::writeResults(s.def, run.cases, recorded, dir);
+  if (!run.complete) {
+    study::writeReport(s.def, run.cases, recorded, dir);
+    std::printf("interrupted: %zu cases recorded in %s; run the same command again to resume (completed cases are "
+                "read back)\n",
+                run.cases.size(), dir.c_str());
+    return 130;
+  }
+  study::OperabilitySummary summary{run.cells, run.cases_run, run.full_grid_cases, run.rounds, sd.tolerance_m,
+                                    sd.combine.describe()};
+  study::writeOperabilityCsv(dir / "operability.csv", run.cells);
+  fs::path plot;
+  std::string plot_error;
+  try {
+    plot = study::writeOperabilityPlot(dir, summary);
+  } catch (const Error& e) {
+    plot_error = e.what();
+  }
+  const auto report = study::writeReport(s.def, run.cases, recorded, dir, study::operabilitySection(summary, plot, plot_error));
+
+  std::printf("%8s %12s %9s  %-22s %8s  %s\n", "tp_s", "heading_deg", "hs_max_m", "governing_criterion", "margin", "note");
+  for (const study::OperabilityCell& c : run.cells)
+    std::printf("%8s %12s %9s  %-22s %8s  %s\n", fmt(c.tp_s).c_str(), fmt(c.heading_deg).c_str(),
+                c.hs_max_m ? fmt(*c.hs_max_m).c_str() : "", c.governing_criterion.c_str(),
+                std::isfinite(c.margin) ? fmt(c.margin).c_str() : "", c.note.c_str());
+  std::printf("cases: %zu in %zu rounds (%zu run now, %zu read back); a full grid at the same %s m step: %zu\n",
+              run.cases_run, run.rounds, ran_now, read_back, fmt(sd.tolerance_m).c_str(), run.full_grid_cases);
+  std::printf("results: %s\n  table:    %s\n  database: %s\n  report:   %s\n", dir.c_str(),
+              (dir / "operability.csv").c_str(), (dir / "study.sqlite").c_str(), report.path.c_str());
+  if (!plot.empty()) std::printf("  plot:     %s\n", plot.c_str());
+  else std::printf("  plot:     none: %s\n", plot_error.c_str());
+  if (failed) {
+    std::printf("%d cases failed (their levels count as failing):\n", failed);
+    for (const auto& r : recorded)
+      if (r.status == "failed") std::printf("  failed %s: %s\n", r.id.c_str(), r.reason.c_str());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace moonpool::cli

@@ -73,8 +73,10 @@ fs::path writeOperabilityPlot(const fs::path& out_dir_in, const OperabilitySumma
         if (c.heading_deg == h) row.push_back(&c);
       std::sort(row.begin(), row.end(), [](const auto* a, const auto* b) { return a->tp_s < b->tp_s; });
       for (const OperabilityCell* c : row) {
-        out << num(c->tp_s) << " " << (c->hs_max_m ? num(*c->hs_max_m) : "NaN") << " " << field(c->governing_criterion)
-            << "\n";
+        // a cell that passes at the top of the range has no limiting criterion to name
+        const bool top = c->note.rfind("top of range", 0) == 0;
+        out << num(c->tp_s) << " " << (c->hs_max_m ? num(*c->hs_max_m) : "NaN") << " "
+            << field(top ? "top of range" : c->governing_criterion) << "\n";
         if (!c->hs_max_m) {
           out_empty << num(c->tp_s) << " 0 " << field(c->governing_criterion + " (heading " + num(h) + ")") << "\n";
           any_empty = true;

@@ -1,6 +1,7 @@
 #pragma once
 // What the operability command shows: the operability plot (Hs_max against Tp, a line per
-// heading, each point labelled with its governing criterion, empty cells drawn at 0 with a cross)
+// heading, each point labelled with its governing criterion or "top of range", empty cells drawn
+// at 0 with a cross)
 // through gnuplot (render::runProgram, no shell), and the operability section of the study's
 // report.html (the search's counts, the table as operability.csv holds it, the plot).
 

@@ -10,6 +10,7 @@
 #include "cli/bench.hpp"
 #include "cli/hydro_command.hpp"
 #include "cli/hydro_solve.hpp"
+#include "cli/operability.hpp"
 #include "cli/run.hpp"
 #include "cli/study.hpp"
 #include "cli/weather.hpp"
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
   task_cmd->add_option("case_list", task_list, "the submission's case list")->required();
   task_cmd->add_option("index", task_index, "the array task's index")->required();
   auto* studies_cmd = app.add_subcommand("studies", "list the built-in studies");
+  cli::OperabilityRequest operability_req;
+  auto* operability_cmd = cli::addOperabilityCommand(app, operability_req);
 
   cli::InspectRequest inspect;
   std::string inspect_file, inspect_csv;
@@ -169,6 +172,7 @@ int main(int argc, char** argv) {
         throw Error("study: --wait, --partition, --time, --mem, --throttle and --sbatch go with --slurm");
       return cli::runStudy(study_req);
     }
+    if (*operability_cmd) return cli::runOperability(operability_req);
     if (*studies_cmd) return cli::listStudies();
     if (*scenes_cmd) return cli::listScenes();
     if (*inspect_cmd) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "cli/progress.hpp"
 #include "engine/error.hpp"
 #include "study/catalog.hpp"
 #include "study/operability_report.hpp"
@@ -28,53 +29,6 @@ namespace fs = std::filesystem;
 std::atomic<bool> g_stop{false};
 extern "C" void onOperabilitySignal(int) { g_stop.store(true); }
 
-fs::path selfExe() {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) throw Error("cannot find the moonpool program (/proc/self/exe)");
-  self[n] = '\0';
-  return self;
-}
-
-std::string clock(double s) {
-  const long t = static_cast<long>(s + 0.5);
-  char buf[32];
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
-  return buf;
-}
-
-// a round's cases done / failed / left with elapsed time and time to go, as `moonpool study`
-// shows them: a live line on a terminal, a plain line every 10 s otherwise
-class RoundProgress {
- public:
-  RoundProgress(std::string name, std::size_t round, int already)
-      : name_(std::move(name)), round_(round), already_(already), tty_(isatty(2)) {}
-  void update(int done, int failed, int running, int left) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (!tty_ && wall - last_ < 10.0) return;
-    last_ = wall;
-    const int ran = done - already_ + failed;
-    const std::string eta = ran > 0 ? clock(wall / ran * (left + running)) : "?";
-    std::fprintf(stderr, "%soperability %s round %zu: %d done, %d failed, %d running, %d left, %s elapsed, %s to go%s",
-                 tty_ ? "\r" : "", name_.c_str(), round_, done, failed, running, left, clock(wall).c_str(), eta.c_str(),
-                 tty_ ? "\033[K" : "\n");
-    shown_ = true;
-  }
-  void finish() {
-    if (tty_ && shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::string name_;
-  std::size_t round_;
-  int already_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  double last_ = 0.0;
-  bool shown_ = false;
-};
-
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -90,6 +44,14 @@ CLI::App* addOperabilityCommand(CLI::App& app, OperabilityRequest& req) {
   cmd->add_option("--out", req.out, "study folder (default studies/<study>/); a second run resumes there");
   cmd->add_option("--jobs", req.jobs, "cases at once (default: the number of cores)");
   cmd->add_option("--set", req.overrides, "override a key of every case's scene");
+  cmd->add_flag("--slurm", req.slurm, "run every round as one Slurm job array and wait for it");
+  cmd->add_option("--partition", req.slurm_options.partition, "with --slurm: sbatch --partition");
+  cmd->add_option("--time", req.slurm_options.time, "with --slurm: time limit per case (sbatch --time)");
+  cmd->add_option("--mem", req.slurm_options.mem, "with --slurm: memory per case (sbatch --mem)");
+  cmd->add_option("--throttle", req.slurm_options.throttle, "with --slurm: at most N cases at once (--array=...%N)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sbatch", req.slurm_options.sbatch_args,
+                  "with --slurm: a further sbatch option, passed as it is: --sbatch=--account=ocean");
   return cmd;
 }
 
@@ -119,7 +81,7 @@ int runOperability(const OperabilityRequest& req) {
   // the plan grows round by round, so that `study status` and `study collect` see every case
   std::vector<study::CaseDef> planned;
   std::set<std::string> planned_ids;
-  std::unique_ptr<RoundProgress> progress;
+  std::unique_ptr<CaseProgress> progress;
   std::size_t read_back = 0, ran_now = 0;
   const auto on_round = [&](std::size_t round, const std::vector<study::CaseDef>& cases) {
     for (const study::CaseDef& c : cases)
@@ -129,14 +91,19 @@ int runOperability(const OperabilityRequest& req) {
     for (const study::CaseDef& c : cases) already += study::readResult(dir, c).status == "completed";
     std::fprintf(stderr, "operability %s round %zu: %zu cases (%d done already)\n", def.name.c_str(), round,
                  cases.size(), already);
-    progress = std::make_unique<RoundProgress>(def.name, round, already);
+    progress = std::make_unique<CaseProgress>("operability " + def.name + " round " + std::to_string(round), already);
   };
-  // every round goes to this one function: the local runner (Slurm comes the same way)
+  if (!req.slurm && (!req.slurm_options.partition.empty() || !req.slurm_options.time.empty() ||
+                     !req.slurm_options.mem.empty() || req.slurm_options.throttle > 0 ||
+                     !req.slurm_options.sbatch_args.empty()))
+    throw Error("operability: --partition, --time, --mem, --throttle and --sbatch go with --slurm");
+  // every round goes to this one function: the local runner, or one Slurm job array a round
   const study::CaseBatchRunner run_batch = [&](const std::vector<study::CaseDef>& cases) {
     std::vector<bool> before;
     for (const study::CaseDef& c : cases) before.push_back(study::readResult(dir, c).status == "completed");
     opt.on_tick = [&](int done, int failed, int running, int left) { progress->update(done, failed, running, left); };
-    std::vector<study::CaseResult> results = study::runCases(cases, dir, opt);
+    std::vector<study::CaseResult> results =
+        req.slurm ? study::runCasesOnSlurm(cases, dir, opt, req.slurm_options) : study::runCases(cases, dir, opt);
     progress->finish();
     for (std::size_t i = 0; i < results.size(); ++i) {
       if (before[i]) ++read_back;

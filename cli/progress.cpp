@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "engine/error.hpp"
+
 namespace moonpool::cli {
 
 Progress::Progress(double duration) : duration_(duration), tty_(isatty(STDERR_FILENO) != 0) {}
@@ -30,6 +32,42 @@ void Progress::update(double t, double wall) {
 
 void Progress::finish() {
   if (tty_ && shown_) std::fprintf(stderr, "\r\033[K");
+}
+
+CaseProgress::CaseProgress(std::string label, int already)
+    : label_(std::move(label)), already_(already), tty_(isatty(STDERR_FILENO) != 0) {}
+
+void CaseProgress::update(int done, int failed, int running, int left) {
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (!tty_ && wall - last_ < 10.0) return;
+  last_ = wall;
+  // the time to go from the cases this run has finished, not the ones read back
+  const int ran = done - already_ + failed;
+  const std::string eta = ran > 0 ? clockText(wall / ran * (left + running)) : "?";
+  std::fprintf(stderr, "%s%s: %d done, %d failed, %d running, %d left, %s elapsed, %s to go%s", tty_ ? "\r" : "",
+               label_.c_str(), done, failed, running, left, clockText(wall).c_str(), eta.c_str(),
+               tty_ ? "\033[K" : "\n");
+  shown_ = true;
+}
+
+void CaseProgress::finish() {
+  if (tty_ && shown_) std::fprintf(stderr, "\n");
+}
+
+std::string clockText(double seconds) {
+  const long t = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+std::filesystem::path selfExe() {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) throw Error("cannot find the moonpool program (/proc/self/exe)");
+  self[n] = '\0';
+  return self;
 }
 
 }  // namespace moonpool::cli

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "cli/progress.hpp"
 #include "engine/error.hpp"
 #include "render/video_writer.hpp"
 #include "scenes/catalog.hpp"
@@ -24,52 +25,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void onStudySignal(int) { g_stop.store(true); }
-
-std::filesystem::path selfExe() {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) throw Error("cannot find the moonpool program (/proc/self/exe)");
-  self[n] = '\0';
-  return self;
-}
-
-std::string clock(double s) {
-  const long t = static_cast<long>(s + 0.5);
-  char buf[32];
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
-  return buf;
-}
-
-// cases done / failed / left with elapsed time and time to go: a live line on a terminal, a
-// plain line every 10 s otherwise
-class StudyProgress {
- public:
-  StudyProgress(std::string name, int already) : name_(std::move(name)), already_(already), tty_(isatty(2)) {}
-  void update(int done, int failed, int running, int left) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (!tty_ && wall - last_ < 10.0) return;
-    last_ = wall;
-    const int ran = done - already_ + failed;
-    std::string eta = "?";
-    if (ran > 0) eta = clock(wall / ran * (left + running));
-    std::fprintf(stderr, "%sstudy %s: %d done, %d failed, %d running, %d left, %s elapsed, %s to go%s",
-                 tty_ ? "\r" : "", name_.c_str(), done, failed, running, left, clock(wall).c_str(), eta.c_str(),
-                 tty_ ? "\033[K" : "\n");
-    shown_ = true;
-  }
-  void finish() {
-    if (tty_ && shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::string name_;
-  int already_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  double last_ = 0.0;
-  bool shown_ = false;
-};
 
 std::vector<study::CaseResult> recorded(const std::filesystem::path& dir, const std::vector<study::CaseDef>& cases) {
   std::vector<study::CaseResult> out;
@@ -161,7 +116,7 @@ int runStudy(const StudyRequest& req) {
   else
     std::fprintf(stderr, "study %s (%s): %zu cases (%d done already) on %d jobs into %s\n", def.name.c_str(),
                  file.c_str(), cases.size(), already, opt.jobs, dir.c_str());
-  StudyProgress progress(def.name, already);
+  CaseProgress progress("study " + def.name, already);
   opt.on_tick = [&](int done, int failed, int running, int left) { progress.update(done, failed, running, left); };
 
   std::signal(SIGINT, onStudySignal);
@@ -323,7 +278,7 @@ void builtinStudyBenchmark(const std::string& name) {
   std::printf("built-in study %s: %zu cases of %s on %d jobs (this machine's cores)\n", name.c_str(), cases.size(),
               def.scene.c_str(), opt.jobs);
   std::fflush(stdout);
-  StudyProgress progress(name, 0);
+  CaseProgress progress("study " + name, 0);
   opt.on_tick = [&](int done, int failed, int running, int left) { progress.update(done, failed, running, left); };
   const auto t0 = std::chrono::steady_clock::now();
   const auto results = study::runCases(cases, tmp, opt);
@@ -340,7 +295,7 @@ void builtinStudyBenchmark(const std::string& name) {
   std::filesystem::remove_all(tmp);
   std::printf("  wall time %.0f s (%s) for %d of %zu cases completed; a case %.0f s of wall time on average for "
               "%.0f s simulated\n",
-              wall, clock(wall).c_str(), completed, cases.size(), completed ? case_wall / completed : 0.0,
+              wall, clockText(wall).c_str(), completed, cases.size(), completed ? case_wall / completed : 0.0,
               completed ? simulated / completed : 0.0);
   std::fflush(stdout);
   if (completed != static_cast<int>(cases.size())) throw Error("bench: " + name + ": not every case completed");

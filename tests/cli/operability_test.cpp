@@ -20,6 +20,7 @@
 #include <regex>
 #include <thread>
 
+#include "../support/slurm.hpp"
 #include "../support/temp_files.hpp"
 #include "render/video_writer.hpp"
 #include "study/operability_table.hpp"
@@ -269,6 +270,24 @@ TEST(Operability, NeverFailingGivesTheTopAndAlwaysFailingAnEmptyCell) {
   // the CSV's hs_max_m field is empty, not 0
   EXPECT_NE(readText(dir2 / "operability.csv").find("\n8,90,,flat_calm,"), std::string::npos)
       << readText(dir2 / "operability.csv");
+}
+
+// Every round as one Slurm job array gives the same table, case for case, as the local runner.
+TEST(Operability, OnSlurmTheSameTableAsHere) {
+  SKIP_WITHOUT_SLURM();
+  const fs::path study = kFiles.write("slurm.yaml", "name: slurm\nscene: " + kProbe.string() +
+                                                        "\noperability:\n  tp_s: [6]\n  heading_deg: [45]\n"
+                                                        "  hs_range_m: [0.5, 4.0]\n  hs_tolerance_m: 0.1\n  seeds: 2\n");
+  const fs::path here = freshDir("slurm_here"), there = freshDir("slurm_there");
+  const auto a = runProgram({MOONPOOL_BINARY, "operability", study.string(), "--out", here.string(), "--jobs", "2"});
+  ASSERT_EQ(a.exit_code, 0) << a.stdout_text << a.stderr_text;
+  const auto b = runProgram({MOONPOOL_BINARY, "operability", study.string(), "--out", there.string(), "--slurm"});
+  ASSERT_EQ(b.exit_code, 0) << b.stdout_text << b.stderr_text;
+  EXPECT_EQ(readText(there / "operability.csv"), readText(here / "operability.csv"));
+  EXPECT_TRUE(fs::exists(there / "slurm" / "jobs.txt")) << "the rounds did not go through sbatch";
+  // the cases' own maxima, bit for bit
+  EXPECT_EQ(query(there / "study.sqlite", "SELECT case_id || ' ' || name || ' ' || printf('%.17g', value) FROM metrics ORDER BY case_id, name"),
+            query(here / "study.sqlite", "SELECT case_id || ' ' || name || ' ' || printf('%.17g', value) FROM metrics ORDER BY case_id, name"));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../support/slurm.hpp"
 #include "engine/error.hpp"
 #include "render/video_writer.hpp"
 #include "study/store.hpp"
@@ -25,22 +26,6 @@ fs::path freshDir(const std::string& name) {
   fs::remove_all(d);
   return d;
 }
-
-// "" when a controller answers, else why not
-std::string noController() {
-  try {
-    const auto r = render::runProgram({"scontrol", "ping"});
-    if (r.exit_code == 0 && r.stdout_text.find("is UP") != std::string::npos) return "";
-    return "no Slurm controller answers (scontrol ping: " + r.stdout_text + r.stderr_text + ")";
-  } catch (const std::exception& e) {
-    return std::string("Slurm is not installed (") + e.what() + ")";
-  }
-}
-
-#define SKIP_WITHOUT_SLURM()                                                                                  \
-  if (const std::string why = noController(); !why.empty())                                                  \
-  GTEST_SKIP() << why << ": start a one-node Slurm with study/slurm/node.sh start and set SLURM_CONF as "   \
-                  "study/slurm/node.sh env prints"
 
 RunnerOptions options(const StudyDef& def) {
   RunnerOptions o;

@@ -15,7 +15,7 @@
 #include "cli/weather.hpp"
 #include "engine/error.hpp"
 #include "scenes/catalog.hpp"
-#include "scenes/reference.hpp"
+#include "study/reference.hpp"
 #include "study/study_def.hpp"
 
 int main(int argc, char** argv) {
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
       weather_cmd->add_option("--heading-deg", weather_heading, "vessel heading, clockwise from north [deg]");
   weather_cmd->add_option("--out", weather_out, "results folder (default runs/weather-<record>-<timestamp>/)");
   bool docs_check = false;
-  auto* docs_cmd = app.add_subcommand("docs", "write the generated reference pages of docs/ (scene keys, summary.json fields)");
+  auto* docs_cmd = app.add_subcommand("docs", "write the generated reference pages of docs/ (scene and study keys, output fields)");
   docs_cmd->add_flag("--check", docs_check, "write nothing: report what is undocumented or out of date");
   app.add_subcommand("test", "build and run the test suite (handled by the ./moonpool script)");
 
@@ -169,9 +169,9 @@ int main(int argc, char** argv) {
       return cli::bench(bench_db, bench_only);
     }
     if (*docs_cmd) {
-      const auto problems = scene::writeReferences(std::filesystem::path(MOONPOOL_SOURCE_DIR) / "docs", docs_check);
+      const auto problems = study::writeReferences(std::filesystem::path(MOONPOOL_SOURCE_DIR) / "docs", docs_check);
       for (const std::string& p : problems) std::fprintf(stderr, "docs: %s\n", p.c_str());
-      if (!docs_check) std::printf("wrote docs/scene-keys.md and docs/outputs.md\n");
+      if (!docs_check) std::printf("wrote docs/scene-keys.md, docs/study-keys.md and docs/outputs.md\n");
       return problems.empty() ? 0 : 1;
     }
     std::fprintf(stderr, "moonpool test: run it through the ./moonpool script at the repository root\n");

@@ -43,6 +43,9 @@ class Reader {
  public:
   // node must be a map (or null, read as an empty map); path is its key path ("" for the root)
   Reader(const Node& node, std::string path);
+  // pattern: path as the KeyLog records it, with names the user chose as `<...>`
+  // (`collect.<metric>` for `collect.max_tension`)
+  Reader(const Node& node, std::string path, std::string pattern);
 
   const std::string& path() const { return path_; }
   std::string keyPath(const std::string& key) const;
@@ -91,7 +94,6 @@ class Reader {
   void finish() const;
 
  private:
-  Reader(const Node& node, std::string path, std::string pattern);
   const Node* get(const std::string& key);
   double toNumber(const Node& n, const std::string& key) const;
   // into the open KeyLog, if any, when not called from another accessor; type (a text, or a

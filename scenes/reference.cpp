@@ -79,8 +79,14 @@ std::string defaultText(const std::set<std::string>& defaults) {
   return "`" + escape(given.front()) + "`";
 }
 
-// the section a key belongs to, for messages: its first part
-std::string sectionOf(const std::string& pattern) { return pattern.substr(0, pattern.find('.')); }
+// how many leading parts (split at '.') two key paths share
+std::size_t sharedParts(const std::string& a, const std::string& b) {
+  std::size_t parts = 0, i = 0;
+  for (; i < a.size() && i < b.size() && a[i] == b[i]; ++i)
+    if (a[i] == '.') ++parts;
+  const bool whole = (i == a.size() || a[i] == '.') && (i == b.size() || b[i] == '.');
+  return parts + (whole && i > 0 ? 1 : 0);
+}
 
 std::string jsonType(const nlohmann::json& v) {
   if (v.is_string()) return "text";
@@ -160,15 +166,23 @@ Recorded recordSummaryFields(const std::vector<fs::path>& scenes, const fs::path
   return out;
 }
 
+ReferenceKind sceneKeysKind() {
+  return {true, "the scene readers accept the key",
+          "no scene reader asks for it over the built-in scenes and docs/src/scenes/",
+          "add a scene to docs/src/scenes/ that uses it"};
+}
+
 ReferencePage mergeReference(const std::string& source, const std::string& source_name, const Recorded& recorded,
-                             bool with_default) {
+                             const ReferenceKind& kind) {
   ReferencePage page;
+  std::vector<std::pair<std::string, int>> rows;  // documented keys and their lines, in page order
   std::set<std::string> documented;
   std::istringstream in(source);
   std::string line;
   int number = 0;
   bool in_table = false;
   std::string key_word;  // "key" or "field"
+  const bool with_default = kind.with_default;
   while (std::getline(in, line)) {
     ++number;
     const std::string t = trim(line);
@@ -196,12 +210,11 @@ ReferencePage mergeReference(const std::string& source, const std::string& sourc
       for (std::size_t i = 3; i < c.size(); ++i) meaning += " | " + c[i];
       if (!documented.insert(key).second)
         page.problems.push_back(source_name + ":" + std::to_string(number) + ": `" + key + "` is documented twice");
+      rows.emplace_back(key, number);
       const auto it = recorded.find(key);
       if (it == recorded.end()) {
         page.problems.push_back(source_name + ":" + std::to_string(number) + ": `" + key + "` is documented, but " +
-                                (with_default ? "no scene reader asks for it" : "no run writes it to summary.json") +
-                                " over the built-in scenes and docs/src/scenes/: remove its row, fix its path, or "
-                                "add a scene to docs/src/scenes/ that uses it");
+                                kind.unused + ": remove its row, fix its path, or " + kind.cover);
         continue;
       }
       page.text += "| `" + key + "` | " + escape(typeText(it->second.types)) + " |" +
@@ -214,19 +227,34 @@ ReferencePage mergeReference(const std::string& source, const std::string& sourc
   }
   for (const auto& [key, k] : recorded) {
     if (documented.count(key)) continue;
-    const std::string what = with_default ? "the scene readers accept the key" : "summary.json has the field";
-    page.problems.push_back(what + " `" + key + "` (" + typeText(k.types) +
+    // where: after the last row sharing the most leading parts of the path (a top-level key:
+    // after the last top-level row)
+    std::size_t best = 0;
+    const std::pair<std::string, int>* after = nullptr;
+    for (const auto& row : rows) {
+      const std::size_t shared = sharedParts(key, row.first);
+      if (shared > 0 && shared >= best) {
+        best = shared;
+        after = &row;
+      }
+    }
+    if (!after && key.find('.') == std::string::npos)
+      for (const auto& row : rows)
+        if (row.first.find('.') == std::string::npos) after = &row;
+    const std::string where = after ? " to " + source_name + " after line " + std::to_string(after->second) + " (`" +
+                                          after->first + "`)"
+                                    : " to a `| " + std::string(with_default ? "key" : "field") +
+                                          " | unit | meaning |` table of " + source_name;
+    page.problems.push_back(kind.accepted + " `" + key + "` (" + typeText(k.types) +
                             (with_default ? ", default " + defaultText(k.defaults) : "") + "), but " + source_name +
-                            " does not document it: add the row `| `" + key + "` | <unit> | <meaning> |` to a `| " +
-                            (with_default ? "key" : "field") + " | unit | meaning |` table of its section (`" +
-                            sectionOf(key) + "`) there, then run ./moonpool docs");
+                            " does not document it: add the row `| `" + key + "` | <unit> | <meaning> |`" + where +
+                            ", then run ./moonpool docs");
   }
   return page;
 }
 
-std::vector<std::string> writeReferences(const fs::path& docs_dir, bool check) {
-  const fs::path src = docs_dir / "src";
-  const std::vector<fs::path> scenes = referenceScenes(src);
+std::vector<ReferencePageDef> scenePages(const fs::path& docs_dir) {
+  const std::vector<fs::path> scenes = referenceScenes(docs_dir / "src");
   const fs::path work = fs::temp_directory_path() / ("moonpool-docs-" + std::to_string(::getpid()));
   fs::remove_all(work);
   Recorded fields;
@@ -237,19 +265,19 @@ std::vector<std::string> writeReferences(const fs::path& docs_dir, bool check) {
     throw;
   }
   fs::remove_all(work);
+  const ReferenceKind outputs{false, "the results have the field",
+                              "nothing writes it over the reference scenes' runs (and the study writer over "
+                              "docs/src/studies/)",
+                              "add a scene to docs/src/scenes/ whose run writes it"};
+  return {{"scene-keys.md", recordSceneKeys(scenes), sceneKeysKind(), "the scene readers"},
+          {"outputs.md", fields, outputs, "the results writers"}};
+}
 
-  struct Page {
-    std::string name;
-    Recorded recorded;
-    bool with_default;
-    std::string from;
-  };
-  const Page pages[] = {{"scene-keys.md", recordSceneKeys(scenes), true, "the scene readers"},
-                        {"outputs.md", fields, false, "the results writer"}};
+std::vector<std::string> writePages(const fs::path& docs_dir, const std::vector<ReferencePageDef>& pages, bool check) {
   std::vector<std::string> problems;
-  for (const Page& p : pages) {
+  for (const ReferencePageDef& p : pages) {
     const std::string source_name = "docs/src/" + p.name;
-    ReferencePage page = mergeReference(readText(src / p.name), source_name, p.recorded, p.with_default);
+    ReferencePage page = mergeReference(readText(docs_dir / "src" / p.name), source_name, p.recorded, p.kind);
     page.text = "<!-- Generated by ./moonpool docs from " + source_name + " and " + p.from +
                 ": edit the source, then run ./moonpool docs. -->\n" + page.text;
     problems.insert(problems.end(), page.problems.begin(), page.problems.end());

@@ -1,6 +1,6 @@
 #pragma once
 // The generated reference pages of docs/: the scene keys (docs/scene-keys.md) and the
-// summary.json fields (docs/outputs.md). What the code accepts and writes is recorded over the
+// summary.json fields (docs/outputs.md); study/reference.hpp adds the study's pages. What the code accepts and writes is recorded over the
 // built-in scenes and the coverage scenes of docs/src/scenes/ (which reach the keys the built-in
 // scenes leave out): the keys the readers ask for (KeyLog), and the fields a run of each scene
 // (at most 60 s of it) writes. The hand-written text lives in docs/src/<page>.md: tables headed
@@ -34,13 +34,36 @@ struct ReferencePage {
   std::vector<std::string> problems;  // each a full sentence saying where to fix it
 };
 
-// source: the hand-written page (its name `source_name` in messages); with_default: a default
-// column (scene keys) besides the type
-ReferencePage mergeReference(const std::string& source, const std::string& source_name, const Recorded& recorded,
-                             bool with_default);
+// What a page documents, for its columns and its messages.
+struct ReferenceKind {
+  bool with_default = false;  // a default column (keys) besides the type
+  std::string accepted;       // "the scene readers accept the key": a recorded, undocumented one
+  std::string unused;         // "no scene reader asks for it over ...": a documented, unrecorded one
+  std::string cover;          // "add a scene to docs/src/scenes/ that uses it"
+};
+ReferenceKind sceneKeysKind();
 
-// Writes docs/scene-keys.md and docs/outputs.md from docs/src/ (check: writes nothing, and a
-// page on disk that differs from what would be written is a problem). Returns the problems.
-std::vector<std::string> writeReferences(const std::filesystem::path& docs_dir, bool check);
+// source: the hand-written page (its name `source_name` in messages). An undocumented key's
+// message gives the row to add and where: after the documented row sharing the longest leading
+// part of its path.
+ReferencePage mergeReference(const std::string& source, const std::string& source_name, const Recorded& recorded,
+                             const ReferenceKind& kind);
+
+// A generated page: docs/<name> from docs/src/<name> and what was recorded (made by `from`).
+struct ReferencePageDef {
+  std::string name;
+  Recorded recorded;
+  ReferenceKind kind;
+  std::string from;
+};
+
+// The scene pages: docs/scene-keys.md (the scene readers' keys) and docs/outputs.md (the fields
+// of summary.json; other writers' fields may be added to its recorded set before writing).
+std::vector<ReferencePageDef> scenePages(const std::filesystem::path& docs_dir);
+
+// Writes each page from docs/src/ (check: writes nothing, and a page on disk that differs from
+// what would be written is a problem). Returns the problems.
+std::vector<std::string> writePages(const std::filesystem::path& docs_dir, const std::vector<ReferencePageDef>& pages,
+                                    bool check);
 
 }  // namespace moonpool::scene

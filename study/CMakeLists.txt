@@ -14,6 +14,8 @@ add_library(moonpool_study
   operability_search.cpp
   operability_table.cpp
   plan.cpp
+  reference.cpp
+  reference_keys.cpp
   report.cpp
   runner.cpp
   store.cpp

@@ -285,7 +285,7 @@ StudyDef loadStudy(const std::filesystem::path& file, const std::vector<std::str
     for (const Node::Entry& e : c->entries) {
       if (e.value.kind == Node::Kind::Map) {
         // {path: ..., scale: ...}
-        Reader m(e.value, "collect." + e.key);
+        Reader m(e.value, "collect." + e.key, "collect.<metric>");
         MetricDef d{e.key, m.text("path", ""), m.number("scale", 1.0)};
         if (d.path.empty()) m.fail("", "expected path: (a summary.json path)");
         m.require("scale", std::isfinite(d.scale) && d.scale != 0.0, "a number other than 0");

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 
 #include "engine/error.hpp"
@@ -102,7 +101,7 @@ TEST_F(Reference, TheMergeAddsTypeAndDefaultAndNamesWhatIsMissingOnEitherSide) {
       "# Keys\n\nProse stays.\n\n| key | unit | meaning |\n|---|---|---|\n"
       "| `simulation.dt` | s | internal step, `a \\| b` kept |\n"
       "| `simulation.gone` | – | a key nobody reads |\n\nMore prose.\n";
-  const ReferencePage page = mergeReference(source, "docs/src/x.md", recorded, true);
+  const ReferencePage page = mergeReference(source, "docs/src/x.md", recorded, sceneKeysKind());
   EXPECT_NE(page.text.find("Prose stays.\n"), std::string::npos);
   EXPECT_NE(page.text.find("| key | type | default | unit | meaning |\n|---|---|---|---|---|\n"), std::string::npos);
   EXPECT_NE(page.text.find("| `simulation.dt` | number | `0.01` | s | internal step, `a \\| b` kept |\n"),
@@ -117,18 +116,39 @@ TEST_F(Reference, TheMergeAddsTypeAndDefaultAndNamesWhatIsMissingOnEitherSide) {
   // an accepted key without documentation: where to add which row
   EXPECT_NE(page.problems[1].find("`simulation.new_key` (true/false, default `false`)"), std::string::npos)
       << page.problems[1];
-  EXPECT_NE(page.problems[1].find("add the row `| `simulation.new_key` | <unit> | <meaning> |`"), std::string::npos);
-  EXPECT_NE(page.problems[1].find("section (`simulation`) there, then run ./moonpool docs"), std::string::npos);
+  // after the last row of its section, the one sharing most of its path
+  EXPECT_NE(page.problems[1].find("add the row `| `simulation.new_key` | <unit> | <meaning> |` to docs/src/x.md after "
+                                  "line 8 (`simulation.gone`), then run ./moonpool docs"),
+            std::string::npos)
+      << page.problems[1];
 }
 
-// The committed pages: every key the readers accept (over the built-in scenes and the coverage
-// scenes of docs/src/scenes/) documented, every documented key accepted, the same for the
-// fields of summary.json, and the pages exactly what `./moonpool docs` writes now.
-TEST_F(Reference, TheDocsPagesMatchTheCode) {
-  setenv("MOONPOOL_CACHE", (dir_ / "cache").c_str(), 1);  // the coverage scenes' panel solves
-  const auto problems = writeReferences(fs::path(MOONPOOL_SOURCE_DIR) / "docs", true);
-  unsetenv("MOONPOOL_CACHE");
-  for (const std::string& p : problems) ADD_FAILURE() << p;
+TEST_F(Reference, AnUndocumentedKeyGoesAfterTheRowSharingMostOfItsPath) {
+  Recorded recorded;
+  for (const char* k : {"bodies.<name>.mass", "bodies.<name>.shapes.<i>.size", "bodies.<name>.shapes.<i>.radius",
+                        "name", "seed", "simulation.dt", "wires.<name>.length"})
+    recorded[k] = {{"number"}, {""}};
+  const std::string source =
+      "| key | unit | meaning |\n|---|---|---|\n"
+      "| `name` | – | name |\n"
+      "| `bodies.<name>.mass` | kg | mass |\n"
+      "| `bodies.<name>.shapes.<i>.size` | m | size |\n"
+      "| `simulation.dt` | s | step |\n";
+  const ReferencePage page = mergeReference(source, "docs/src/x.md", recorded, sceneKeysKind());
+  ASSERT_EQ(page.problems.size(), 3u);
+  EXPECT_NE(page.problems[0].find("`bodies.<name>.shapes.<i>.radius` | <unit> | <meaning> |` to docs/src/x.md after "
+                                  "line 5 (`bodies.<name>.shapes.<i>.size`)"),
+            std::string::npos)
+      << page.problems[0];
+  // a top-level key: after the last top-level row
+  EXPECT_NE(page.problems[1].find("`seed` | <unit> | <meaning> |` to docs/src/x.md after line 3 (`name`)"),
+            std::string::npos)
+      << page.problems[1];
+  // a new section: no row to follow
+  EXPECT_NE(page.problems[2].find("`wires.<name>.length` | <unit> | <meaning> |` to a `| key | unit | meaning |` "
+                                  "table of docs/src/x.md, then"),
+            std::string::npos)
+      << page.problems[2];
 }
 
 }  // namespace

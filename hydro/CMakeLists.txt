@@ -20,6 +20,7 @@ add_library(moonpool_hydro
   hydro_forces.cpp
   hydrostatics.cpp
   morison.cpp
+  netcdf_header.cpp
   ocean.cpp
   retardation.cpp
   slamming.cpp

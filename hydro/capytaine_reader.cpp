@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "hydro/netcdf_header.hpp"
+
 namespace moonpool::hydro {
 
 namespace {
@@ -34,6 +36,7 @@ std::string join(const std::vector<std::string>& v) {
 class NcFile {
  public:
   explicit NcFile(const fs::path& path) : name_(path.string()) {
+    checkClassicHeader(path);  // before libnetcdf sizes its tables from the header's counts
     const int status = nc_open(name_.c_str(), NC_NOWRITE, &id_);
     if (status != NC_NOERR) throw HydroFileError(name_ + ": expected a NetCDF file (" + nc_strerror(status) + ")");
   }

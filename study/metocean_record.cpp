@@ -200,7 +200,9 @@ MetoceanRecord readNdbc(const std::filesystem::path& file) {
     };
     const auto whole = [&](long c, const char* what) {
       const double v = c < 0 ? 0.0 : value(c, kNaN);
-      if (!std::isfinite(v) || v != std::floor(v)) failAt(file, line_no, std::string(what) + ": expected a whole number");
+      // (within an int's range, so that the cast below is defined)
+      if (!std::isfinite(v) || v != std::floor(v) || std::abs(v) > 1e6)
+        failAt(file, line_no, std::string(what) + ": expected a whole number");
       return static_cast<int>(v);
     };
     int year = whole(c_year, "YY");
@@ -313,6 +315,9 @@ UnixTime waveCadence(const MetoceanRecord& record) {
       ->first;
 }
 
+// the most slots a resampled record may have with most of them missing (about 19 years at 10 min)
+constexpr std::size_t kMaxSlots = 1000000;
+
 MetoceanRecord resampleToWaveCadence(const MetoceanRecord& record) {
   const UnixTime dt = waveCadence(record);
   const auto first = std::find_if(record.samples.begin(), record.samples.end(),
@@ -321,6 +326,17 @@ MetoceanRecord resampleToWaveCadence(const MetoceanRecord& record) {
                                  [](const MetoceanSample& s) { return s.hasWaves(); });
   const UnixTime t0 = first->t;
   const std::size_t n = static_cast<std::size_t>((last->t - t0 + dt / 2) / dt) + 1;
+  // a time far off (a mistyped year) would make millions of empty slots: name the largest gap
+  if (n > kMaxSlots && n > 20 * record.samples.size()) {
+    std::size_t at = 1;
+    for (std::size_t i = 1; i < record.samples.size(); ++i)
+      if (record.samples[i].t - record.samples[i - 1].t > record.samples[at].t - record.samples[at - 1].t) at = i;
+    const MetoceanSample &a = record.samples[at - 1], &b = record.samples[at];
+    throw Error(record.file.string() + ": the record's " + std::to_string(record.samples.size()) + " rows span " +
+                std::to_string(n) + " slots of " + std::to_string(dt / 60) + " min, nearly all missing; the largest gap is " +
+                "from " + formatTime(a.t) + " (line " + std::to_string(a.line) + ") to " + formatTime(b.t) + " (line " +
+                std::to_string(b.line) + "): is a time wrong?");
+  }
   MetoceanRecord out;
   out.file = record.file;
   out.format = record.format;

@@ -159,3 +159,25 @@ TEST(MetoceanRecord, BadInputNamesFileAndLine) {
   const fs::path one = writeTemp("one.csv", "time,hs,tp\n2012-01-01T00:00,1,8\n");
   EXPECT_NE(errorOf([&] { waveCadence(readMetoceanCsv(one)); }).find("fewer than two records"), std::string::npos);
 }
+
+// found by the fuzz target (tests/fuzz/metocean_record): a time field too large for an int, and a
+// mistyped year that would have made millions of empty slots (seconds and a gigabyte)
+TEST(MetoceanRecord, AFarOffTimeIsAnErrorNamingTheGapNotMillionsOfSlots) {
+  const fs::path huge = writeTemp("huge.txt", "YY  MM DD hh mm WVHT DPD\n1e300 01 01 00 50 1.0 8.0\n");
+  EXPECT_NE(errorOf([&] { readNdbc(huge); }).find("huge.txt:2: YY: expected a whole number"), std::string::npos);
+  const fs::path year = writeTemp("year.csv",
+                                  "time,hs,tp\n1006-01-01T00:00Z,1.2,8\n2012-01-01T01:00Z,1.3,8\n2012-01-01T02:00Z,1.3,8\n"
+                                  "2012-01-01T03:00Z,1.3,8\n");
+  const std::string e = errorOf([&] { resampleToWaveCadence(readMetoceanCsv(year)); });
+  EXPECT_NE(e.find("year.csv: the record's 4 rows span"), std::string::npos) << e;
+  EXPECT_NE(e.find("the largest gap is from 1006-01-01 00:00 (line 2) to 2012-01-01 01:00 (line 3): is a time wrong?"),
+            std::string::npos)
+      << e;
+  // a record with a long gap but most slots present is resampled as before
+  std::string text = "time,hs,tp\n";
+  for (int d = 1; d <= 28; ++d)
+    for (int h = 0; h < 24; ++h) text += "2012-02-" + std::string(d < 10 ? "0" : "") + std::to_string(d) + "T" +
+                                         (h < 10 ? "0" : "") + std::to_string(h) + ":00Z,1,8\n";
+  text += "2012-06-01T00:00Z,1,8\n";
+  EXPECT_NO_THROW(resampleToWaveCadence(readMetoceanCsv(writeTemp("gap.csv", text))));
+}

@@ -24,7 +24,11 @@ target_link_libraries(fuzz_mesh_files PRIVATE Eigen3::Eigen assimp::assimp)
 moonpool_fuzz(scene_tree SOURCES scenes/scene_tree.cpp scenes/reader.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen)
 moonpool_fuzz(scene_loader LIBS moonpool_scenes)
 moonpool_fuzz(wamit_reader LIBS fuzz_hydro_files Eigen3::Eigen)
-moonpool_fuzz(capytaine_reader SOURCES hydro/capytaine_reader.cpp LIBS fuzz_hydro_files Eigen3::Eigen PkgConfig::NETCDF)
+moonpool_fuzz(capytaine_reader SOURCES hydro/capytaine_reader.cpp hydro/netcdf_header.cpp LIBS fuzz_hydro_files Eigen3::Eigen PkgConfig::NETCDF)
 moonpool_fuzz(panel_mesh_reader SOURCES hydro/bem/mesh_formats.cpp hydro/bem/panel_mesh.cpp
               LIBS fuzz_mesh_files Eigen3::Eigen assimp::assimp)
 moonpool_fuzz(mesh_loader LIBS fuzz_mesh_files Eigen3::Eigen assimp::assimp)
+moonpool_fuzz(metocean_record SOURCES study/metocean_record.cpp scenes/scene_tree.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen)
+moonpool_fuzz(study_file SOURCES study/study_def.cpp study/expression.cpp scenes/scene_tree.cpp scenes/reader.cpp
+              scenes/catalog.cpp engine/results.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(fuzz_study_file PRIVATE MOONPOOL_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -1,5 +1,5 @@
 # Coverage study for the study key reference (docs/src/study-keys.md): the keys the built-in
-# studies leave out (a zip of a list and a table axis, an axis without a key, criteria:,
+# studies leave out (a zip of a list, a table and a range axis, an axis without a key, criteria:,
 # case_timeout_s, a published figure's statistic and source). Never run: it is read only.
 name: coverage_study_keys
 description: keys the built-in studies do not use
@@ -13,6 +13,7 @@ axes:
       - name: ws
         columns: {speed: "", start: ""}
         rows: {A: [0.1, 10], B: [0.2, 20]}
+      - {name: wind, range: {from: 5, to: 10, step: 5}}
   - {name: factor, range: {from: 1, to: 2, step: 1}}
 derived:
   - {name: tp, key: environment.waves.tp, value: 6 + 2 * factor}

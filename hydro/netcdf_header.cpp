@@ -56,8 +56,8 @@ class Header {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw HydroFileError(file_.string() + ": a corrupt NetCDF header: " + what + " (the file has " +
-                         std::to_string(size_) + " bytes)");
+    throw HydroFileError(file_.string() + ": expected a NetCDF file, but its classic header is corrupt: " + what +
+                         " (the file has " + std::to_string(size_) + " bytes)");
   }
   std::uint64_t left() const { return size_ > pos_ ? size_ - pos_ : 0; }
   std::size_t countSize() const { return wide_ ? 8 : 4; }

@@ -73,7 +73,8 @@ TEST(NetcdfHeader, CountsBeyondTheFileAreRefusedNamingTheField) {
   // 2^31 - 1 dimensions in a 20-byte file (what made libnetcdf ask for gigabytes)
   const fs::path dims = files.write("dims.nc", head + be32(0x0A) + be32(0x7FFFFFFF) + std::string(8, '\0'));
   const std::string e = refused(dims);
-  EXPECT_NE(e.find("dims.nc: a corrupt NetCDF header: dimensions: 2147483647 declared, more than the file holds"),
+  EXPECT_NE(e.find("dims.nc: expected a NetCDF file, but its classic header is corrupt: dimensions: 2147483647 "
+                   "declared, more than the file holds"),
             std::string::npos)
       << e;
   // one global attribute of 10^9 doubles

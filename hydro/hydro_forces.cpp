@@ -87,7 +87,6 @@ void HydroForces::addBody(const World& world, BodyId id, HydroBodyDef def) {
     b.p_WCb0 = h.p_WCb;
   }
   b.p_W.resize(def.mesh_B.vertices.size());
-  b.water.resize(def.mesh_B.vertices.size());
   b.eta.resize(def.mesh_B.vertices.size());
   b.p_d.resize(def.mesh_B.vertices.size());
   b.def = std::move(def);
@@ -114,13 +113,7 @@ void HydroForces::computeBody(Body& b, const StepContext& ctx, std::span<ForceAc
   if (b.def.buoyancy == Buoyancy::Mesh) {
     transformVertices(b.def.mesh_B, X_WB, b.p_W);
     const bool waves = !ocean_->calm();
-    if (waves) {
-      ocean_->sample(b.p_W, b.water);
-      for (std::size_t k = 0; k < b.p_W.size(); ++k) {
-        b.eta[k] = b.water[k].eta;
-        b.p_d[k] = b.water[k].wet ? b.water[k].p_dynamic : 0.0;
-      }
-    }
+    if (waves) ocean_->surfacePressures(b.p_W, b.eta, b.p_d);
     WettedSurfaceInput in;
     in.p_W = b.p_W;
     in.triangles = b.def.mesh_B.triangles;

@@ -79,7 +79,6 @@ class HydroForces : public ForceModel {
     double max_slam = 0.0, max_buoyancy_rate = 0.0, max_hydrodynamic = 0.0;
     // buffers
     std::vector<Vec3> p_W;
-    std::vector<WaterPoint> water;
     std::vector<double> eta, p_d;
   };
   void computeBody(Body& b, const StepContext& ctx, std::span<ForceAccumulator> out);

@@ -1,5 +1,7 @@
 #include "hydro/ocean.hpp"
 
+#include <algorithm>
+
 namespace moonpool::hydro {
 
 std::vector<std::string> OceanDef::validate() const {
@@ -48,6 +50,16 @@ void Ocean::sample(std::span<const Eigen::Vector3d> p_W, std::span<WaterPoint> o
     // the current flows below the local surface only
     if (current_ && w.wet) out[i].u_W += current_->velocity(p_W[i]);
   }
+}
+
+void Ocean::surfacePressures(std::span<const Eigen::Vector3d> p_W, std::span<double> eta_out,
+                             std::span<double> p_out) const {
+  if (calm()) {
+    std::fill(eta_out.begin(), eta_out.end(), 0.0);
+    std::fill(p_out.begin(), p_out.end(), 0.0);
+    return;
+  }
+  waves_.surfacePressures(time_, p_W, eta_out, p_out);
 }
 
 }  // namespace moonpool::hydro

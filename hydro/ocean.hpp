@@ -51,6 +51,10 @@ class Ocean {
   WaterPoint at(const Eigen::Vector3d& p_W) const;
   // many points at once; scratch is reused
   void sample(std::span<const Eigen::Vector3d> p_W, std::span<WaterPoint> out) const;
+  // the local surface elevation [m] and incident-wave dynamic pressure [Pa] (0 where not wet)
+  // alone at many points (WaveField::surfacePressures); the current does not enter either
+  void surfacePressures(std::span<const Eigen::Vector3d> p_W, std::span<double> eta_out,
+                        std::span<double> p_out) const;
 
  private:
   OceanDef def_;

@@ -6,15 +6,13 @@
 #include <random>
 
 #include "hydro/rng.hpp"
+#include "hydro/simd_math.hpp"
 
 namespace moonpool::hydro {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// beyond k (z' + h) = 20 the seabed image term e^{-2 k (z' + h)} < 5e-18 is dropped
-constexpr double kSeabedTermCut = 20.0;
 
 }  // namespace
 
@@ -126,10 +124,10 @@ WaveField::WaveField(std::vector<WaveComponent> components, const WaterDef& wate
 }
 
 void WaveField::cache() {
-  const std::size_t n = components_.size();
+  const std::size_t n = components_.size(), n4 = (n + 3) / 4 * 4;
   for (auto* v : {&kx_, &ky_, &cos_b_, &sin_b_, &amp_, &vel_, &acc_, &pre_, &k_, &inv_sinh_,
                   &inv_cosh_})
-    v->resize(n);
+    v->assign(n4, 0.0);
   const double rho_g = water_.density * water_.gravity;
   for (std::size_t i = 0; i < n; ++i) {
     const WaveComponent& c = components_[i];
@@ -184,52 +182,64 @@ WaveTime WaveField::at(double t) const {
 }
 
 double WaveField::elevation(const WaveTime& time, double x, double y) const {
-  // eta = r sum a cos(tau - psi), tau = omega t + phi, psi = k.x
-  double eta = 0.0;
-  const std::size_t n = components_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double psi = kx_[i] * x + ky_[i] * y;
-    eta += amp_[i] * (time.cos_tau[i] * std::cos(psi) + time.sin_tau[i] * std::sin(psi));
-  }
-  return time.ramp * eta;
+  return elevationAt(time, x, y, nullptr, nullptr);
 }
 
 void WaveField::elevations(const WaveTime& time, std::span<const Eigen::Vector2d> p_xy,
                            std::span<double> eta_out) const {
   assert(eta_out.size() == p_xy.size());
-  for (std::size_t j = 0; j < p_xy.size(); ++j)
-    eta_out[j] = elevation(time, p_xy[j].x(), p_xy[j].y());
+  for (std::size_t j = 0; j < p_xy.size(); ++j) eta_out[j] = elevationAt(time, p_xy[j].x(), p_xy[j].y(), nullptr, nullptr);
+}
+
+WaveField::Scratch WaveField::scratch() const { return Scratch{std::vector<double>(kx_.size()), std::vector<double>(kx_.size())}; }
+
+double WaveField::elevationAt(const WaveTime& time, double x_W, double y_W, double* cth_out, double* sth_out) const {
+  using simd::Vec4d;
+  const std::size_t n = components_.size();
+  const Vec4d x = simd::splat(x_W), y = simd::splat(y_W);
+  // eta = r sum a cos(theta), theta = tau - psi, psi = k.x:
+  // cos(theta) = cos(tau) cos(psi) + sin(tau) sin(psi), sin(theta) = sin(tau) cos(psi) - cos(tau) sin(psi)
+  Vec4d eta = simd::splat(0.0);
+  for (std::size_t i = 0; i < kx_.size(); i += 4) {
+    Vec4d ct, st;
+    if (i + 4 <= n) {
+      ct = simd::load(&time.cos_tau[i]);
+      st = simd::load(&time.sin_tau[i]);
+    } else {  // the last, padded group
+      double c4[4] = {0, 0, 0, 0}, s4[4] = {0, 0, 0, 0};
+      for (std::size_t m = i; m < n; ++m) {
+        c4[m - i] = time.cos_tau[m];
+        s4[m - i] = time.sin_tau[m];
+      }
+      ct = simd::load(c4);
+      st = simd::load(s4);
+    }
+    Vec4d sn, cs;
+    simd::sincos4(simd::load(&kx_[i]) * x + simd::load(&ky_[i]) * y, sn, cs);
+    const Vec4d cth = ct * cs + st * sn;
+    if (cth_out) simd::store(cth_out + i, cth);
+    if (sth_out) simd::store(sth_out + i, st * cs - ct * sn);
+    eta += simd::load(&amp_[i]) * cth;
+  }
+  return time.ramp * simd::sum(eta);
 }
 
 WavePoint WaveField::point(const WaveTime& time, const Eigen::Vector3d& p_W) const {
-  std::vector<double> cos_th(components_.size());
-  std::vector<double> sin_th(components_.size());
-  return evaluate(time, p_W, cos_th, sin_th);
+  Scratch s = scratch();
+  return evaluate(time, p_W, s);
 }
 
 void WaveField::points(const WaveTime& time, std::span<const Eigen::Vector3d> p_W,
                        std::span<WavePoint> out) const {
   assert(out.size() == p_W.size());
-  std::vector<double> cos_th(components_.size());
-  std::vector<double> sin_th(components_.size());
-  for (std::size_t j = 0; j < p_W.size(); ++j) out[j] = evaluate(time, p_W[j], cos_th, sin_th);
+  Scratch s = scratch();
+  for (std::size_t j = 0; j < p_W.size(); ++j) out[j] = evaluate(time, p_W[j], s);
 }
 
-WavePoint WaveField::evaluate(const WaveTime& time, const Eigen::Vector3d& p_W,
-                              std::vector<double>& cos_th, std::vector<double>& sin_th) const {
-  const std::size_t n = components_.size();
-  // pass 1: theta = tau - psi per component, and the elevation
-  double eta_sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double psi = kx_[i] * p_W.x() + ky_[i] * p_W.y();
-    const double c = std::cos(psi);
-    const double s = std::sin(psi);
-    cos_th[i] = time.cos_tau[i] * c + time.sin_tau[i] * s;
-    sin_th[i] = time.sin_tau[i] * c - time.cos_tau[i] * s;
-    eta_sum += amp_[i] * cos_th[i];
-  }
+WavePoint WaveField::evaluate(const WaveTime& time, const Eigen::Vector3d& p_W, Scratch& s) const {
+  using simd::Vec4d;
   WavePoint out;
-  out.eta = time.ramp * eta_sum;
+  out.eta = elevationAt(time, p_W.x(), p_W.y(), s.cth.data(), s.sth.data());
   const double z = p_W.z();
   const bool deep = water_.deep();
   const double h = water_.depth;
@@ -237,35 +247,63 @@ WavePoint WaveField::evaluate(const WaveTime& time, const Eigen::Vector3d& p_W,
   out.wet = true;
   // wheeler stretching: the surface maps to z' = 0, the seabed stays at z' = -h
   const double zs = deep ? z - out.eta : std::max((z - out.eta) * h / (h + out.eta), -h);
-  // pass 2: linear profiles at z'
-  double ux = 0.0, uy = 0.0, uz = 0.0, ax = 0.0, ay = 0.0, az = 0.0, p = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double e = std::exp(k_[i] * zs);
-    double b = 0.0;  // seabed image term e^{-2k(z'+h)}
-    if (!deep) {
-      const double d = k_[i] * (zs + h);
-      if (d < kSeabedTermCut) b = std::exp(-2.0 * d);
-    }
-    const double f_cosh = e * (1.0 + b) * inv_sinh_[i];  // cosh(k(z'+h)) / sinh(kh)
-    const double f_sinh = e * (1.0 - b) * inv_sinh_[i];  // sinh(k(z'+h)) / sinh(kh)
-    const double f_pres = e * (1.0 + b) * inv_cosh_[i];  // cosh(k(z'+h)) / cosh(kh)
+  const Vec4d zv = simd::splat(zs), zb = simd::splat(-2.0 * (zs + h));
+  // linear profiles at z'
+  Vec4d ux = simd::splat(0.0), uy = ux, uz = ux, ax = ux, ay = ux, az = ux, p = ux;
+  for (std::size_t i = 0; i < kx_.size(); i += 4) {
+    const Vec4d k = simd::load(&k_[i]);
+    const Vec4d e = simd::exp4(k * zv);
+    // seabed image term e^{-2k(z'+h)}
+    const Vec4d b = deep ? simd::splat(0.0) : simd::exp4(k * zb);
+    const Vec4d f_cosh = e * (1.0 + b) * simd::load(&inv_sinh_[i]);  // cosh(k(z'+h)) / sinh(kh)
+    const Vec4d f_sinh = e * (1.0 - b) * simd::load(&inv_sinh_[i]);  // sinh(k(z'+h)) / sinh(kh)
+    const Vec4d f_pres = e * (1.0 + b) * simd::load(&inv_cosh_[i]);  // cosh(k(z'+h)) / cosh(kh)
     // u_h = a w f_cosh cos(theta) along the heading, w = -a w f_sinh sin(theta);
     // d/dt cos(theta) = -w sin(theta), d/dt sin(theta) = w cos(theta)
-    const double uh = vel_[i] * f_cosh * cos_th[i];
-    const double ah = -acc_[i] * f_cosh * sin_th[i];
-    ux += uh * cos_b_[i];
-    uy += uh * sin_b_[i];
-    uz -= vel_[i] * f_sinh * sin_th[i];
-    ax += ah * cos_b_[i];
-    ay += ah * sin_b_[i];
-    az -= acc_[i] * f_sinh * cos_th[i];
-    p += pre_[i] * f_pres * cos_th[i];
+    const Vec4d cth = simd::load(&s.cth[i]), sth = simd::load(&s.sth[i]);
+    const Vec4d vel = simd::load(&vel_[i]), acc = simd::load(&acc_[i]);
+    const Vec4d cb = simd::load(&cos_b_[i]), sb = simd::load(&sin_b_[i]);
+    const Vec4d uh = vel * f_cosh * cth;
+    const Vec4d ah = -acc * f_cosh * sth;
+    ux += uh * cb;
+    uy += uh * sb;
+    uz -= vel * f_sinh * sth;
+    ax += ah * cb;
+    ay += ah * sb;
+    az -= acc * f_sinh * cth;
+    p += simd::load(&pre_[i]) * f_pres * cth;
   }
-  const Eigen::Vector3d u(ux, uy, uz);
+  const Eigen::Vector3d u(simd::sum(ux), simd::sum(uy), simd::sum(uz));
   out.u_W = time.ramp * u;
-  out.a_W = time.ramp * Eigen::Vector3d(ax, ay, az) + time.ramp_rate * u;
-  out.p_dynamic = time.ramp * p;
+  out.a_W = time.ramp * Eigen::Vector3d(simd::sum(ax), simd::sum(ay), simd::sum(az)) + time.ramp_rate * u;
+  out.p_dynamic = time.ramp * simd::sum(p);
   return out;
+}
+
+void WaveField::surfacePressures(const WaveTime& time, std::span<const Eigen::Vector3d> p_W,
+                                 std::span<double> eta_out, std::span<double> p_out) const {
+  assert(eta_out.size() == p_W.size() && p_out.size() == p_W.size());
+  using simd::Vec4d;
+  Scratch s = scratch();
+  const bool deep = water_.deep();
+  const double h = water_.depth;
+  for (std::size_t j = 0; j < p_W.size(); ++j) {
+    const double e = eta_out[j] = elevationAt(time, p_W[j].x(), p_W[j].y(), s.cth.data(), nullptr);
+    p_out[j] = 0.0;
+    const double z = p_W[j].z();
+    if (z > e || (!deep && (z < -h || h + e <= 0.0))) continue;
+    // as in evaluate(): p_d = rho g a e^{kz'} (1 + e^{-2k(z'+h)}) / (1 + e^{-2kh}) cos(theta)
+    const double zs = deep ? z - e : std::max((z - e) * h / (h + e), -h);
+    const Vec4d zv = simd::splat(zs), zb = simd::splat(-2.0 * (zs + h));
+    Vec4d p = simd::splat(0.0);
+    for (std::size_t i = 0; i < kx_.size(); i += 4) {
+      const Vec4d k = simd::load(&k_[i]);
+      Vec4d f = simd::exp4(k * zv);
+      if (!deep) f = f + f * simd::exp4(k * zb);
+      p += simd::load(&pre_[i]) * simd::load(&inv_cosh_[i]) * f * simd::load(&s.cth[i]);
+    }
+    p_out[j] = time.ramp * simd::sum(p);
+  }
 }
 
 }  // namespace moonpool::hydro

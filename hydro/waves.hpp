@@ -100,11 +100,11 @@ struct WaveTime {
 };
 
 // A wave field: built once, then evaluated at any time and point; immutable and safe to share
-// between threads. Cost (thread cpu time, g++ -O2, one core of the project's machine, 400
-// components x 2000 points; see tests/hydro/waves_test.cpp): at(t) one sincos per component;
-// elevation one sincos per component-point, 15 ns; full kinematics (eta, u, du/dt, p_d) one
-// sincos and one exp per component-point (two exps within k(z'+h) < 20 of the seabed),
-// 28 ns. Use the batch calls in loops: the single-point point() allocates its scratch per call.
+// between threads. Cost: at(t) one sincos per component; at a point, one sincos per
+// component for eta, and for the kinematics and pressure one or two exps more, four components
+// at a time (hydro/simd_math.hpp; figures in docs/performance.md). Every call sums in the same
+// order, so a point gives the same bits whichever call evaluates it. Use the batch calls in loops: the single-point point()
+// allocates its scratch per call.
 class WaveField {
  public:
   // Discretise the sea: each irregular system gets n_directions x n_components components
@@ -152,11 +152,23 @@ class WaveField {
   void points(const WaveTime& time, std::span<const Eigen::Vector3d> p_W,
               std::span<WavePoint> out) const;
 
+  // eta [m] and p_d [Pa] alone at many points (p_d = 0 where the point is not wet), what a
+  // mesh's buoyancy and Froude-Krylov need: the sums of points() without the velocity and
+  // acceleration ones. eta_out and p_out sized as p_W.
+  void surfacePressures(const WaveTime& time, std::span<const Eigen::Vector3d> p_W,
+                        std::span<double> eta_out, std::span<double> p_out) const;
+
  private:
   void cache();
-  // eta and the kinematics at p_W using scratch space for cos/sin of theta per component
-  WavePoint evaluate(const WaveTime& time, const Eigen::Vector3d& p_W, std::vector<double>& cos_th,
-                     std::vector<double>& sin_th) const;
+  // per call: cos and sin of theta per component (padded like the constants)
+  struct Scratch {
+    std::vector<double> cth, sth;
+  };
+  Scratch scratch() const;
+  // eta at (x, y), leaving cos and sin of theta per component in cth and sth when not null
+  double elevationAt(const WaveTime& time, double x, double y, double* cth, double* sth) const;
+  // eta and the kinematics at p_W
+  WavePoint evaluate(const WaveTime& time, const Eigen::Vector3d& p_W, Scratch& s) const;
 
   WaterDef water_;
   double ramp_time_ = 0.0;
@@ -164,7 +176,8 @@ class WaveField {
   std::vector<SystemVariance> system_variances_;
   std::vector<WaveSystemDef> systems_;
 
-  // per-component constants, structure of arrays
+  // per-component constants, structure of arrays padded with zero components to a multiple of
+  // 4 (the vector loops take four components at a time)
   std::vector<double> kx_, ky_;           // k cos beta, k sin beta [rad/m]
   std::vector<double> cos_b_, sin_b_;     // direction of travel [-]
   std::vector<double> amp_;               // a [m]

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -581,6 +582,97 @@ TEST(Waves, BatchAndReplayMatchSinglePoints) {
     EXPECT_EQ(batch[j].p_dynamic, single.p_dynamic);
     EXPECT_EQ(again.u_W, single.u_W);
     EXPECT_EQ(again.p_dynamic, single.p_dynamic);
+  }
+}
+
+// the direct sum of the header's formulas, one component after the other in plain scalar code:
+// the reference for the vectorised sums of points() and surfacePressures()
+WavePoint directSum(const WaveField& field, double t, const Eigen::Vector3d& p) {
+  const WaterDef& w = field.water();
+  const double h = w.depth;
+  const double r = field.rampTime() > 0.0 && t < field.rampTime()
+                       ? 0.5 * (1.0 - std::cos(kPi * t / field.rampTime())) : 1.0;
+  const double dr = field.rampTime() > 0.0 && t < field.rampTime()
+                        ? 0.5 * kPi / field.rampTime() * std::sin(kPi * t / field.rampTime()) : 0.0;
+  WavePoint out;
+  for (const WaveComponent& c : field.components()) {
+    const double theta = c.omega * t - c.k * (p.x() * std::cos(c.heading) + p.y() * std::sin(c.heading)) + c.phase;
+    out.eta += r * c.amplitude * std::cos(theta);
+  }
+  if (p.z() > out.eta || (!w.deep() && (p.z() < -h || h + out.eta <= 0.0))) return out;
+  out.wet = true;
+  const double zs = w.deep() ? p.z() - out.eta : std::max((p.z() - out.eta) * h / (h + out.eta), -h);
+  Eigen::Vector3d u = Eigen::Vector3d::Zero(), a = Eigen::Vector3d::Zero();
+  for (const WaveComponent& c : field.components()) {
+    const double theta = c.omega * t - c.k * (p.x() * std::cos(c.heading) + p.y() * std::sin(c.heading)) + c.phase;
+    const double e = std::exp(c.k * zs), b = w.deep() ? 0.0 : std::exp(-2.0 * c.k * (zs + h));
+    const double e2kh = w.deep() ? 0.0 : std::exp(-2.0 * c.k * h);
+    const double f_cosh = e * (1.0 + b) / (1.0 - e2kh), f_sinh = e * (1.0 - b) / (1.0 - e2kh);
+    const Eigen::Vector3d along(std::cos(c.heading), std::sin(c.heading), 0.0);
+    const double aw = c.amplitude * c.omega, aww = aw * c.omega;
+    u += aw * f_cosh * std::cos(theta) * along - aw * f_sinh * std::sin(theta) * Eigen::Vector3d::UnitZ();
+    a += -aww * f_cosh * std::sin(theta) * along - aww * f_sinh * std::cos(theta) * Eigen::Vector3d::UnitZ();
+    out.p_dynamic += r * w.density * w.gravity * c.amplitude * e * (1.0 + b) / (1.0 + e2kh) * std::cos(theta);
+  }
+  out.u_W = r * u;
+  out.a_W = r * a + dr * u;
+  return out;
+}
+
+// the vectorised sums against the direct sum, in R4's sea (JONSWAP Hs 1 m, Tp 10 s, 200
+// components, here over 5 directions) in its 320 m, in deep water and in 15 m (the seabed term
+// large), during the ramp and after it, at points from above the crests to 130 m down
+TEST(Waves, VectorSumsMatchTheDirectSum) {
+  WaveSystemDef def = jonswap(1.0, 10.0, 3.3);
+  def.spreading = Spreading::cos2s;
+  def.n_directions = 5;
+  def.n_components = 40;
+  SeaDef sea;
+  sea.systems = {def};
+  sea.ramp_time = 20.0;
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 400; ++i) {
+    const double z = 1.5 - 131.5 * std::pow((i % 40) / 39.0, 2.0);
+    pts.emplace_back(-150.0 + 0.75 * i, 30.0 * std::sin(0.1 * i), z);
+  }
+  for (const double depth : {320.0, kInf, 15.0}) {
+    const WaveField field(sea, water(depth), 3);
+    ASSERT_EQ(field.components().size(), 200u);
+    // scales of the sums: sum a, sum a omega, sum a omega^2, rho g sum a
+    double sa = 0.0, sv = 0.0, sac = 0.0;
+    for (const WaveComponent& c : field.components()) {
+      sa += c.amplitude;
+      sv += c.amplitude * c.omega;
+      sac += c.amplitude * c.omega * c.omega;
+    }
+    const double sp = 1025.0 * kG * sa;
+    for (const double t : {7.3, 250.0}) {
+      const WaveTime time = field.at(t);
+      std::vector<WavePoint> batch(pts.size());
+      field.points(time, pts, batch);
+      std::vector<double> eta(pts.size()), p(pts.size());
+      field.surfacePressures(time, pts, eta, p);
+      int wet = 0;
+      for (std::size_t j = 0; j < pts.size(); ++j) {
+        const WavePoint ref = directSum(field, t, pts[j]);
+        // 200 terms each rounded to about 1e-16 of its size, the phases omega t - k.x (up to
+        // 2e3 rad) to about 4e-13 rad: 1e-12 of each sum's scale bounds both with room
+        const std::string at = "depth " + std::to_string(depth) + " t " + std::to_string(t) + " point " +
+                               std::to_string(j);
+        EXPECT_NEAR(batch[j].eta, ref.eta, 1e-12 * sa) << at;
+        EXPECT_NEAR(eta[j], ref.eta, 1e-12 * sa) << at;
+        ASSERT_EQ(batch[j].wet, ref.wet) << at;
+        EXPECT_NEAR((batch[j].u_W - ref.u_W).norm(), 0.0, 1e-12 * sv) << at;
+        EXPECT_NEAR((batch[j].a_W - ref.a_W).norm(), 0.0, 1e-12 * (sac + sv)) << at;
+        EXPECT_NEAR(batch[j].p_dynamic, ref.p_dynamic, 1e-12 * sp) << at;
+        EXPECT_NEAR(p[j], ref.p_dynamic, 1e-12 * sp) << at;
+        wet += ref.wet;
+      }
+      // the comparison covers wet points (in 15 m water the 91 above the seabed) and dry ones
+      // above the surface or below the seabed
+      EXPECT_GT(wet, 80);
+      EXPECT_LT(wet, static_cast<int>(pts.size()));
+    }
   }
 }
 

@@ -17,6 +17,7 @@ add_library(moonpool_hydro
   database_body.cpp
   database_file.cpp
   database_report.cpp
+  history_sum.cpp
   hydro_forces.cpp
   hydrostatics.cpp
   morison.cpp

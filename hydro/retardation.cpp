@@ -135,26 +135,16 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
   n_ = kernel.dofCount();
   dt_ = def.dt;
   lags_ = static_cast<int>(std::round(def.memory / def.dt)) + 1;
-  kernel_.resize(n_, n_ * lags_);
+  Eigen::MatrixXd blocks(n_, n_ * lags_);
   for (int j = 0; j < lags_; ++j) {
     const double w = (j == 0 || j == lags_ - 1) ? 0.5 : 1.0;
-    kernel_.block(0, j * n_, n_, n_) = (-dt_ * w) * kernel.at(j * dt_);
+    blocks.block(0, j * n_, n_, n_) = (-dt_ * w) * kernel.at(j * dt_);
   }
-  reset();
+  sum_.emplace(blocks, n_);
 }
 
-void RadiationConvolution::reset() {
-  history_ = Eigen::VectorXd::Zero(2 * n_ * lags_);
-  head_ = 0;
-}
+void RadiationConvolution::reset() { sum_->reset(); }
 
-Eigen::VectorXd RadiationConvolution::step(const Eigen::VectorXd& v) {
-  // the newest sample goes one slot back; slots are mirrored at +lags so that the window
-  // [head, head + lags) always holds lags 0..L contiguously
-  head_ = (head_ + lags_ - 1) % lags_;
-  history_.segment(head_ * n_, n_) = v;
-  history_.segment((head_ + lags_) * n_, n_) = v;
-  return kernel_ * history_.segment(head_ * n_, n_ * lags_);
-}
+Eigen::VectorXd RadiationConvolution::step(const Eigen::VectorXd& v) { return sum_->push(v); }
 
 }  // namespace moonpool::hydro

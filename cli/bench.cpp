@@ -1,6 +1,7 @@
 #include "cli/bench.hpp"
 #include "cli/study.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -37,25 +38,69 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// one benchmark scene run without video, printed as a table row
+// a memory line of /proc/self/status ("VmRSS", "VmHWM") [MiB]; -1 when it cannot be read
+double procStatusMiB(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;  // in kB
+  return -1.0;
+}
+
+// lowers the process's peak resident set (VmHWM) to the current one (Linux clear_refs, value 5);
+// false when the kernel does not allow it
+bool resetPeakMemory() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// what a row is measured against: the target real-time factor on one core (0: none) and the
+// figure recorded in docs/performance.md (0: none)
+struct RowFigures {
+  double target = 0.0;
+  double recorded = 0.0;
+};
+
+// one benchmark scene run without video, printed as a table row: wall and cpu real-time
+// factors (the cpu one is what one core gives, whatever else the machine runs), the peak
+// resident set of this row (reset before it), and the cpu figure against its target and the
+// recorded one
 void benchRow(const std::filesystem::path& file, const std::vector<std::string>& overrides,
-              const std::filesystem::path& tmp) {
+              const std::filesystem::path& tmp, const std::string& label = "", RowFigures figures = {}) {
+  const bool peak_reset = resetPeakMemory();
+  const double cpu0 = processCpuSeconds();
   const scene::SceneDef def = scene::loadScene(file, overrides);
   auto sim = scene::buildSimulation(def);
   sim->finalize();
   RunOutput out(tmp / def.name, RunInfo{def.name, file.string(), def.sha256, def.seed, def.simulation.dt,
                                         def.simulation.duration, def.simulation.output_interval, def.statistics_from},
                 sim->channels().all());
+  const double cpu1 = processCpuSeconds();
   const RunStatus s = sim->run(&out);
+  const double cpu = processCpuSeconds() - cpu1;
   if (s.state != "completed") throw Error(def.name + ": benchmark run " + s.state + ": " + s.reason);
-  std::printf("  %-24s %7d %8ld %10.3f %12.0f %10.1f %10.1f\n", def.name.c_str(), sim->world().bodyCount(),
-              s.steps, s.wall_time, s.steps / s.wall_time, s.simulated_time / s.wall_time, peakMemoryMiB());
+  const double rtf_cpu = s.simulated_time / cpu;
+  std::printf("  %-24s %7d %8ld %9.1fs %9.1fs %9.1f %9.1f %9.1f", def.name.c_str(), sim->world().bodyCount(), s.steps,
+              cpu1 - cpu0, s.wall_time, s.simulated_time / s.wall_time, rtf_cpu,
+              peak_reset ? procStatusMiB("VmHWM") : peakMemoryMiB());
+  if (figures.target > 0.0) std::printf("  target %gx (%s)", figures.target, rtf_cpu >= figures.target ? "met" : "not met");
+  if (figures.recorded > 0.0) std::printf(", %.2f x the recorded %gx", rtf_cpu / figures.recorded, figures.recorded);
+  std::printf("\n");
+  if (!label.empty()) std::printf("  %-24s %s\n", "", label.c_str());
   std::fflush(stdout);
 }
 
 void tableHeader() {
-  std::printf("  %-24s %7s %8s %10s %12s %10s %10s\n", "scene", "bodies", "steps", "wall [s]", "steps/s", "RTF [x]",
-              "peak MiB");
+  std::printf("  %-24s %7s %8s %10s %10s %9s %9s %9s\n", "scene", "bodies", "steps", "start-up", "run wall",
+              "RTF wall", "RTF cpu", "peak MiB");
 }
 
 void sceneBenchmarks() {
@@ -71,24 +116,29 @@ void sceneBenchmarks() {
   std::filesystem::remove_all(tmp);
 }
 
-// the reference operations in their irregular seas (JONSWAP, 30 components, as the built-in
-// scenes have them), video off; target for R1: at least 50x real time on one core
+// the reference operations as a user runs them (the scenes' own seas and settings, video off);
+// where a row differs from the scene's defaults its label says how. Targets: issue 14 (one
+// core); recorded: the cpu figures of docs/performance.md
 void operationBenchmarks() {
-  std::printf("operations (built-in scenes, JONSWAP sea, video off):\n");
+  std::printf("operations (built-in scenes, their own seas and defaults, video off; RTF cpu = simulated time\n"
+              "over the run's cpu time, start-up apart):\n");
   tableHeader();
   const auto tmp = std::filesystem::temp_directory_path() / ("moonpool-bench-ops-" + std::to_string(::getpid()));
-  for (const char* name : {"r1_lift_off", "r2b_splash_zone"})
-    benchRow(scene::resolveScene(name), {"video.enabled=false"}, tmp);
-  // R4 in sea state EC2 (seed 002 Table 7: Hs 1 m, Tp 10 s of its 7-12 s, wind 5 m/s with NPD
-  // gusts) lowering at WS3's 0.05 m/s from 200 s to 520 s: the first 600 s, impacts included
+  benchRow(scene::resolveScene("r1_lift_off"), {"video.enabled=false"}, tmp, "", {300.0, 0.0});
+  benchRow(scene::resolveScene("r2b_splash_zone"), {"video.enabled=false"}, tmp);
+  // R4 in sea state EC2 of seed 002 Table 7 as the r4_table7 study runs it (JONSWAP Hs 1 m,
+  // Tp 10 s, the scene's 200 components, wind 5 m/s with NPD gusts, lowering at WS3's 0.05 m/s
+  // from 200 s), its first 300 s
   benchRow(scene::resolveScene("r4_turbine_mating"),
-           {"video.enabled=false", "simulation.duration=600", "environment.waves.hs=1", "environment.waves.tp=10",
-            "environment.waves.components=40", "environment.wind.speed=5", "environment.wind.gust=npd",
-            "operation.lower.speed=0.05", "operation.stop.at=520"},
-           tmp);
-  // R3 in its Table 3 sea (A1: 80 components, NPD gusts, current, two DP systems): 300 s of
-  // the one-hour run
-  benchRow(scene::resolveScene("r3_dual_vessel_lift"), {"video.enabled=false", "simulation.duration=300"}, tmp);
+           {"video.enabled=false", "simulation.duration=300", "environment.waves.type=jonswap",
+            "environment.waves.hs=1", "environment.waves.tp=10", "environment.wind.speed=5",
+            "environment.wind.gust=npd", "operation.lower.speed=0.05", "operation.stop.at=520",
+            "dynamic_positioning.0.filter.period=10"},
+           tmp, "EC2 (Hs 1 m, Tp 10 s, 200 components, wind 5 m/s NPD), WS3 lowering: the first 300 s of 2100 s",
+           {200.0, 0.0});
+  // R3 in its Table 3 sea (A1: 80 components, NPD gusts, current, two DP systems)
+  benchRow(scene::resolveScene("r3_dual_vessel_lift"), {"video.enabled=false", "simulation.duration=300"}, tmp,
+           "its Table 3 sea: the first 300 s of 3600 s", {200.0, 0.0});
   std::filesystem::remove_all(tmp);
 }
 
@@ -208,24 +258,6 @@ void renderBenchmark() {
   std::filesystem::remove_all(tmp);
 }
 
-// a memory line of /proc/self/status ("VmRSS", "VmHWM") [MiB]; -1 when it cannot be read
-double procStatusMiB(const std::string& key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;  // in kB
-  return -1.0;
-}
-
-// lowers the process's peak resident set (VmHWM) to the current one (Linux clear_refs, value 5);
-// false when the kernel does not allow it
-bool resetPeakMemory() {
-  std::ofstream out("/proc/self/clear_refs");
-  out << "5";
-  out.flush();
-  return static_cast<bool>(out);
-}
-
 // the box barge 80 x 10 x 5 m (hull panels, no lid) with the panel count closest to `target`:
 // the generator rounds each face to whole rows, so panel sizes around the one the immersed
 // area suggests are tried in 1 % steps
@@ -312,7 +344,11 @@ int bench(const std::filesystem::path& database, const std::string& only) {
     studyBenchmark();
     return 0;
   }
-  if (!only.empty()) throw Error("bench --only: the sections that run alone are: study");
+  if (only == "operations") {
+    operationBenchmarks();
+    return 0;
+  }
+  if (!only.empty()) throw Error("bench --only: the sections that run alone are: study, operations");
   sceneBenchmarks();
   operationBenchmarks();
   waveBenchmark();

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "run the benchmark scenes and kernels and print figures");
   bench_cmd->add_option("--database", bench_db,
                         "a WAMIT set for the radiation benchmark (default: ../shared's sphere when present)");
-  bench_cmd->add_option("--only", bench_only, "run one section only: study");
+  bench_cmd->add_option("--only", bench_only, "run one section only: study, operations");
   cli::WeatherRequest weather;
   std::string weather_alpha, weather_out;
   double weather_heading = 0.0;

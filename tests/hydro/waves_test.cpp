@@ -734,8 +734,9 @@ TEST(Waves, CostPerComponentPoint) {
   double checksum = 0.0;
   for (const WavePoint& q : out) checksum += q.u_W.norm();
   EXPECT_TRUE(std::isfinite(checksum));
-  // about 7 times the measured cpu cost (15 ns and 28 ns): catches a regression such as
-  // per-point time phasors or allocation, not cache or frequency noise
+  // loose bounds, 20 to 30 times the measured cpu cost under load (3 ns and 10 ns with the
+  // vector sums): they catch a gross regression such as per-point time phasors or allocation,
+  // not cache or frequency noise (speed figures are the bench's)
   EXPECT_LT(ns_eta, 100.0);
   EXPECT_LT(ns_kin, 200.0);
 }

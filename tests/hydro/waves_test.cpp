@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <ctime>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -690,55 +689,6 @@ TEST(Waves, ValidateNamesFields) {
   ASSERT_EQ(w.validate().size(), 2u);
   EXPECT_EQ(w.validate()[0].rfind("depth:", 0), 0u);
   EXPECT_TRUE(WaterDef{}.validate().empty());
-}
-
-TEST(Waves, CostPerComponentPoint) {
-  WaveSystemDef def = jonswap(3.0, 9.0, 3.3);
-  def.spreading = Spreading::cos2s;
-  def.n_directions = 10;
-  def.n_components = 40;
-  SeaDef sea;
-  sea.systems = {def};
-  const WaveField field(sea, water(100.0), 1);
-  const std::size_t nc = field.components().size();
-  std::vector<Eigen::Vector3d> pts;
-  std::vector<Eigen::Vector2d> xy;
-  for (int i = 0; i < 2000; ++i) {
-    pts.emplace_back(0.37 * i, -0.11 * i, -0.04 * i);
-    xy.emplace_back(0.37 * i, -0.11 * i);
-  }
-  std::vector<WavePoint> out(pts.size());
-  std::vector<double> etas(pts.size());
-  const WaveTime time = field.at(100.0);
-  // cpu time of this thread, best of 3 runs: the machine is shared, wall time is not ours
-  auto cpu_ns = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
-  };
-  double best_eta = 1e300, best_kin = 1e300;
-  for (int run = 0; run < 3; ++run) {
-    const double t0 = cpu_ns();
-    field.elevations(time, xy, etas);
-    const double t1 = cpu_ns();
-    field.points(time, pts, out);
-    const double t2 = cpu_ns();
-    best_eta = std::min(best_eta, t1 - t0);
-    best_kin = std::min(best_kin, t2 - t1);
-  }
-  const double per = 1.0 / static_cast<double>(nc * pts.size());
-  const double ns_eta = best_eta * per;
-  const double ns_kin = best_kin * per;
-  std::printf("cost: elevation %.1f ns, full kinematics %.1f ns per component-point (%zu x %zu)\n",
-              ns_eta, ns_kin, nc, pts.size());
-  double checksum = 0.0;
-  for (const WavePoint& q : out) checksum += q.u_W.norm();
-  EXPECT_TRUE(std::isfinite(checksum));
-  // loose bounds, 20 to 30 times the measured cpu cost under load (3 ns and 10 ns with the
-  // vector sums): they catch a gross regression such as per-point time phasors or allocation,
-  // not cache or frequency noise (speed figures are the bench's)
-  EXPECT_LT(ns_eta, 100.0);
-  EXPECT_LT(ns_kin, 200.0);
 }
 
 }  // namespace

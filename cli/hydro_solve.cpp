@@ -137,6 +137,11 @@ HydroSolveCommands addHydroSolveCommands(CLI::App& hydro, HydroSolveRequest& s, 
       ->capture_default_str();
   c.solve->add_flag("--lid,!--no-lid", s.lid, "waterplane lid against irregular frequencies (default on)");
   c.solve->add_option("--lid-size", s.lid_size, "lid panel size [m] (default: the hull's mean panel size)");
+  c.solve->add_option("--gap-lid", s.gap_lid,
+                      "damping lid on the free surface of the rectangle xmin,xmax,ymin,ymax [m] (the gap between hulls)")
+      ->delimiter(',')
+      ->expected(4);
+  c.solve->add_option("--gap-epsilon", s.gap_epsilon, "damping coefficient epsilon of the gap lid [-]")->capture_default_str();
   c.solve->add_option("--scale", s.scale, "metres per mesh file unit (STL/OBJ/...)")->capture_default_str();
   c.solve->add_option("--ref", s.ref, "reference point x y z of the bodies [m] (default 0 0 0)")->expected(3)->delimiter(',');
   c.solve->add_option("--cog", s.cog, "centre of gravity x y z [m] (default: the reference point)")->expected(3)->delimiter(',');
@@ -171,12 +176,10 @@ HydroSolveCommands addHydroSolveCommands(CLI::App& hydro, HydroSolveRequest& s, 
 }
 
 int hydroSolve(const HydroSolveRequest& req) {
-  const std::vector<double> omegas = parseValues(req.omega, "--omega");
+  std::vector<double> omegas = parseValues(req.omega, "--omega");
   std::vector<double> headings;
   for (double h : parseValues(req.headings_deg, "--headings-deg")) headings.push_back(h * kPi / 180.0);
   if (!(req.scale > 0.0)) throw Error("--scale: must be > 0");
-  double omega_max = 0.0;
-  for (double w : omegas) omega_max = std::max(omega_max, w);
   const Vec3 p_ref = point(req.ref, "--ref");
   const Vec3 p_cog = req.cog.empty() ? p_ref : point(req.cog, "--cog");
 
@@ -188,7 +191,7 @@ int hydroSolve(const HydroSolveRequest& req) {
   for (const fs::path& file : req.meshes) {
     bem::BemBody body;
     body.mesh = bem::readPanelMesh(file, req.scale);
-    const bem::MeshReport report = bem::checkMesh(body.mesh, omega_max, req.g);
+    const bem::MeshReport report = bem::checkMesh(body.mesh, 0.0, req.g);
     for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s: %s\n", file.c_str(), w.c_str());
     if (!report.errors.empty()) {
       std::string msg = file.string() + ":";
@@ -204,6 +207,17 @@ int hydroSolve(const HydroSolveRequest& req) {
     body.p_cog = p_cog;
     bodies.push_back(std::move(body));
   }
+  if (!req.gap_lid.empty()) {
+    // the damping lid rides with the first body (lid panels carry no pressure force)
+    const double size = req.lid_size > 0.0 ? req.lid_size : bem::meanPanelSize(bodies.front().mesh);
+    bem::addDampingLid(bodies.front().mesh, Eigen::Vector2d(req.gap_lid[0], req.gap_lid[2]),
+                       Eigen::Vector2d(req.gap_lid[1], req.gap_lid[3]), size, req.gap_epsilon);
+    std::fprintf(stderr, "damping lid: x %g..%g m, y %g..%g m, epsilon %g\n", req.gap_lid[0], req.gap_lid[1],
+                 req.gap_lid[2], req.gap_lid[3], req.gap_epsilon);
+  }
+  std::string skipped;
+  omegas = bem::resolvedFrequencies(omegas, bodies, req.g, &skipped);
+  if (!skipped.empty()) std::fprintf(stderr, "warning: --omega: %s\n", skipped.c_str());
   const fs::path cache = req.cache.empty() ? bem::defaultCacheDir() : req.cache;
 
   g_solve_stop.store(false);

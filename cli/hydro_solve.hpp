@@ -20,6 +20,8 @@ struct HydroSolveRequest {
   std::string symmetry = "auto";     // auto (use the planes found) or none
   bool lid = true;                   // remove irregular frequencies with a waterplane lid
   double lid_size = 0.0;             // lid panel size [m]; 0: the hull's mean panel size
+  std::vector<double> gap_lid;       // damping lid rectangle xmin,xmax,ymin,ymax [m] (empty: none)
+  double gap_epsilon = 0.0;          // its damping coefficient epsilon [-]
   double scale = 1.0;                // mesh file units per metre for STL/OBJ/... [m per unit]
   std::vector<double> ref;           // reference point x,y,z of every body [m]; default origin
   std::vector<double> cog;           // centre of gravity x,y,z [m]; default the reference point

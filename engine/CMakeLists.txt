@@ -3,6 +3,7 @@ add_library(moonpool_engine
   channels.cpp
   contact_monitor.cpp
   criteria.cpp
+  energy_audit.cpp
   mesh_io.cpp
   results.cpp
   sha256.cpp

@@ -15,6 +15,7 @@ add_library(moonpool_hydro
   damping.cpp
   database.cpp
   database_body.cpp
+  database_checks.cpp
   database_file.cpp
   database_report.cpp
   hydro_forces.cpp

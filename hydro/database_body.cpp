@@ -1,11 +1,14 @@
 #include "hydro/database_body.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <numbers>
 
 #include "engine/error.hpp"
 #include "engine/simulation.hpp"
+#include "hydro/database_checks.hpp"
 
 namespace moonpool::hydro {
 namespace {
@@ -230,7 +233,18 @@ DatabaseBodyModel::DatabaseBodyModel(const World& world, DatabaseBodyDef def, do
   for (const std::vector<int>& mem : members) {
     std::vector<int> db_bodies;
     for (int i : mem) db_bodies.push_back(bodies_[i].map.database_body);
-    const HydroDatabase sub = rigidSubset(db, db_bodies);
+    const HydroDatabase full = rigidSubset(db, db_bodies);
+    // the radiation kernels use the band where the coupled B is symmetric and passive only
+    const DatabaseCheck check = checkDatabase(full);
+    if (!check.ok()) {
+      std::string failures;
+      for (const std::string& f : check.failures()) failures += " " + f + ";";
+      if (check.valid_count < 2) throw Error(db.source + ": no valid radiation band:" + failures);
+      std::fprintf(stderr, "warning: %s:%s the radiation uses %.3g..%.3g rad/s with its tail above\n",
+                   db.source.c_str(), failures.c_str(), full.omega.front(), check.valid_omega_max);
+    }
+    radiation_band_ = radiation_band_ > 0.0 ? std::min(radiation_band_, check.valid_omega_max) : check.valid_omega_max;
+    const HydroDatabase sub = bandLimited(full, check.valid_omega_max);
     Group g;
     g.members = mem;
     const int n = sub.dofCount();
@@ -260,6 +274,12 @@ void DatabaseBodyModel::summarize(std::vector<SummaryItem>& out) const {
   const bool ss = def_.radiation == RadiationMethod::state_space;
   out.push_back({"radiation", subject, "method", 0.0, ss ? "state_space" : "convolution"});
   out.push_back({"radiation", subject, ss ? "states" : "lags", static_cast<double>(radiationSize()), ""});
+  out.push_back({"radiation", subject, "valid_band_rad_s", radiation_band_, ""});
+  if (!ss) {
+    bool windowed = false;
+    for (const Group& g : groups_) windowed = windowed || g.convolution->windowed();
+    out.push_back({"radiation", subject, "kernel_window", 0.0, windowed ? "bartlett" : "rectangular"});
+  }
   if (ss) out.push_back({"radiation", subject, "max_fit_error", fit_error_, ""});
 }
 

@@ -145,6 +145,7 @@ class DatabaseBodyModel : public ForceModel {
   std::vector<Body> bodies_;
   std::vector<Group> groups_;
   double fit_error_ = 0.0;
+  double radiation_band_ = 0.0;  // top of the valid band the radiation uses [rad/s]
   long steps_ = 0;
 };
 

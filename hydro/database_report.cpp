@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hydro/database_checks.hpp"
+
 namespace moonpool::hydro {
 
 std::vector<std::string> BodyMassDef::validate() const {
@@ -42,6 +44,19 @@ std::string inspectText(const HydroDatabase& db, const InspectOptions& options) 
   os << "bodies: " << db.bodyCount() << ", coupled dofs: " << db.dofCount() << "\n";
   if (db.hasRadiation())
     os << "frequencies: " << db.omega.size() << " from " << db.omega.front() << " to " << db.omega.back() << " rad/s\n";
+  if (db.hasRadiation()) {
+    // reciprocity and passivity per frequency (hydro/database_checks.hpp)
+    const DatabaseCheck check = checkDatabase(db);
+    if (check.ok()) {
+      os << "checks: A and B symmetric, B positive semi-definite at every frequency\n";
+    } else {
+      for (const std::string& f : check.failures()) os << "check failed: " << f << "\n";
+      os << "valid band (what the radiation kernels use): "
+         << (check.valid_count > 0 ? std::to_string(db.omega.front()) + " to " + std::to_string(check.valid_omega_max) + " rad/s"
+                                   : std::string("none"))
+         << "\n";
+    }
+  }
   os << "headings [deg]:";
   for (double h : db.headings) os << " " << h * 180.0 / std::numbers::pi;
   os << "\n";

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
+
+#include <Eigen/Eigenvalues>
 
 namespace moonpool::hydro {
 
@@ -140,6 +143,25 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
     const double w = (j == 0 || j == lags_ - 1) ? 0.5 : 1.0;
     kernel_.block(0, j * n_, n_, n_) = (-dt_ * w) * kernel.at(j * dt_);
   }
+  windowed_ = def.window == KernelWindow::bartlett;
+  if (def.window == KernelWindow::automatic) {
+    // the rectangle's passivity on the scaled matrices
+    Eigen::VectorXd peak = Eigen::VectorXd::Zero(n_);
+    for (const Eigen::MatrixXd& b : db.damping) peak = peak.cwiseMax(b.diagonal().cwiseAbs());
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(n_);
+    for (int i = 0; i < n_; ++i)
+      if (peak(i) > 1e-6 * peak.maxCoeff()) s(i) = 1.0 / std::sqrt(peak(i));
+    margin_ = 0.0;
+    const double top = 1.5 * kernel.bandLimit();
+    for (double w = 0.005; w <= top; w += 0.005) {
+      const Eigen::MatrixXcd h = s.asDiagonal() * transfer(w) * s.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(0.5 * (h + h.adjoint()), Eigen::EigenvaluesOnly);
+      margin_ = std::min(margin_, eig.eigenvalues()(0));
+    }
+    windowed_ = margin_ < -0.005;
+  }
+  if (windowed_)
+    for (int j = 0; j < lags_; ++j) kernel_.block(0, j * n_, n_, n_) *= 1.0 - static_cast<double>(j) / (lags_ - 1);
   reset();
 }
 
@@ -155,6 +177,13 @@ Eigen::VectorXd RadiationConvolution::step(const Eigen::VectorXd& v) {
   history_.segment(head_ * n_, n_) = v;
   history_.segment((head_ + lags_) * n_, n_) = v;
   return kernel_ * history_.segment(head_ * n_, n_ * lags_);
+}
+
+Eigen::MatrixXcd RadiationConvolution::transfer(double w) const {
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n_, n_);
+  for (int j = 0; j < lags_; ++j)
+    h -= kernel_.block(0, j * n_, n_, n_).cast<std::complex<double>>() * std::polar(1.0, -w * j * dt_);
+  return h;
 }
 
 }  // namespace moonpool::hydro

@@ -14,6 +14,9 @@
 // stands in for the part of the tail just above the band (a fitted power law was rejected because
 // B near the top of BEM bands is often not monotone: irregular frequencies, generalized modes).
 // The ramp error is small when B has decayed at Omega; kernelTruncationRatio() reports it.
+// Omega is the top of the database's valid band: the runs (DatabaseBodyModel) build the kernel
+// from the frequencies up to the last one where B is symmetric and positive semi-definite
+// (hydro/database_checks.hpp), so a band the panels did not resolve never enters K(t).
 
 #include <string>
 #include <vector>
@@ -60,15 +63,29 @@ std::vector<Eigen::MatrixXd> ogilvieAddedMass(const RetardationKernel& kernel, c
 Eigen::MatrixXd infiniteFrequencyAddedMass(const HydroDatabase& db, double t_max = 60.0,
                                            const RetardationDef& def = {});
 
+// Truncating K at T_mem multiplies it by a rectangle, whose Fourier transform (a sinc) has
+// negative lobes: the truncated kernel's damping, B convolved with that sinc, goes negative
+// where B has a sharp peak whose ringing outlasts T_mem (the gap resonance between two hulls),
+// and the convolution then feeds energy into the bodies. The triangle (Bartlett) window
+// 1 - t / T_mem has a non-negative transform (Fejer's kernel), so the windowed kernel's damping
+// is B smoothed by a positive weight of width ~ 2 pi / T_mem: positive semi-definite wherever
+// B is. Passive by construction, at the price of that smoothing (and of K(t) scaled down by
+// 1 - t / T_mem). automatic: the rectangle when the truncated kernel is passive (the smallest
+// eigenvalue of S (H + H^*) S / 2 over 0..1.5 times the band top, S = diag(1/sqrt(peak B_ii)),
+// is above -0.005), else the triangle.
+enum class KernelWindow { automatic, rectangular, bartlett };
+
 struct ConvolutionDef {
   double dt = 0.01;       // simulation time step [s]
   double memory = 60.0;   // memory length T_mem [s]
   RetardationDef kernel;
+  KernelWindow window = KernelWindow::automatic;
   std::vector<std::string> validate() const;
 };
 
 // direct convolution of the velocity history of all coupled dofs with K sampled at t_j = j dt:
-// F(t_n) = -dt sum_j w_j K(t_j) v(t_n - t_j), trapezoidal weights (w_0 = w_L = 1/2), v = 0
+// F(t_n) = -dt sum_j w_j W(t_j) K(t_j) v(t_n - t_j), trapezoidal weights (w_0 = w_L = 1/2),
+// W the window (1, or 1 - t_j / T_mem), v = 0
 // before the first step. Cost per step O(ndof^2 * nlag).
 class RadiationConvolution {
  public:
@@ -79,12 +96,19 @@ class RadiationConvolution {
   void reset();
   // push v(t_n) [m/s, rad/s] and return F_rad(t_n) [N, N m]
   Eigen::VectorXd step(const Eigen::VectorXd& v);
+  // the discrete kernel's transfer function H(w) = dt sum_j w_j K(t_j) e^{-i w t_j}: the force is
+  // -H v for v = Re{v e^{i w t}} [kg/s, ...]. Passive when H + H^* is positive semi-definite.
+  Eigen::MatrixXcd transfer(double w) const;
+  bool windowed() const { return windowed_; }          // the triangle window is applied
+  double passivityMargin() const { return margin_; }  // smallest scaled eigenvalue of the rectangle's kernel [-]
 
  private:
   int n_ = 0;
   int lags_ = 0;
   double dt_ = 0.0;
   int head_ = 0;              // slot of the newest sample
+  bool windowed_ = false;
+  double margin_ = 0.0;
   Eigen::MatrixXd kernel_;    // n x (n lags): block j = -dt w_j K(t_j)
   Eigen::VectorXd history_;   // doubled ring buffer, 2 lags samples of n
 };

@@ -1,11 +1,13 @@
 #include "scenes/environment.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "engine/error.hpp"
 #include "engine/mesh_io.hpp"
@@ -168,7 +170,7 @@ bem::PanelMesh readGeneratedHull(Reader& h, const std::string& name) {
 std::filesystem::path solveDatabase(Reader& s, const BodyDef& body, const Pose& X_BR, double rho, double g) {
   if (s.has("mesh") == s.has("hull"))
     s.fail("", "a solve needs either mesh: (a .gdf, .dat, STL, OBJ, ... file in the BEM frame) or hull: (a generator)");
-  const std::vector<double> omegas = readOmegas(s);
+  std::vector<double> omegas = readOmegas(s);
   std::vector<double> headings = s.numbers("headings_deg");
   if (headings.empty()) headings.push_back(0.0);
   for (double& b : headings) b *= kDeg;
@@ -179,6 +181,18 @@ std::filesystem::path solveDatabase(Reader& s, const BodyDef& body, const Pose& 
   settings.rho = rho;
   settings.g = g;
   settings.use_symmetry = s.choice("symmetry", {"auto", "none"}, "auto") == "auto";
+  // gap_lid: {x: [min, max], y: [min, max], epsilon} a damping lid on the free surface there
+  std::optional<std::array<double, 5>> gap_lid;
+  if (s.has("gap_lid")) {
+    Reader gl = s.map("gap_lid");
+    const std::vector<double> x = gl.numbers("x"), y = gl.numbers("y");
+    gl.require("x", x.size() == 2 && x[1] > x[0], "[min, max] with max > min [m]");
+    gl.require("y", y.size() == 2 && y[1] > y[0], "[min, max] with max > min [m]");
+    const double epsilon = gl.number("epsilon", 0.0);
+    gl.require("epsilon", epsilon >= 0.0, ">= 0 [-]");
+    gl.finish();
+    gap_lid = std::array<double, 5>{x[0], x[1], y[0], y[1], epsilon};
+  }
 
   bem::BemBody b;
   const std::string hull_key = s.has("mesh") ? "mesh" : "hull";
@@ -201,7 +215,7 @@ std::filesystem::path solveDatabase(Reader& s, const BodyDef& body, const Pose& 
   // same hull get a database file each (one database body each, as scene.cpp maps them)
   b.mesh.name = body.name;
   if (b.mesh.panels.empty()) s.fail(hull_key, "the hull has no panels below the waterline z = 0");
-  const bem::MeshReport report = bem::checkMesh(b.mesh, *std::max_element(omegas.begin(), omegas.end()), g);
+  const bem::MeshReport report = bem::checkMesh(b.mesh, 0.0, g);
   for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s: %s\n", s.keyPath(hull_key).c_str(), w.c_str());
   if (!report.errors.empty()) {
     std::string msg;
@@ -216,6 +230,18 @@ std::filesystem::path solveDatabase(Reader& s, const BodyDef& body, const Pose& 
       s.fail("lid", e.what());
     }
   }
+  if (gap_lid) {
+    const auto& l = *gap_lid;
+    bem::addDampingLid(b.mesh, Eigen::Vector2d(l[0], l[2]), Eigen::Vector2d(l[1], l[3]),
+                       lid_size > 0.0 ? lid_size : bem::meanPanelSize(b.mesh), l[4]);
+  }
+  std::string skipped;
+  try {
+    omegas = bem::resolvedFrequencies(omegas, {b}, g, &skipped);
+  } catch (const Error& e) {
+    s.fail("omega", e.what());
+  }
+  if (!skipped.empty()) std::fprintf(stderr, "warning: %s: %s\n", s.keyPath("omega").c_str(), skipped.c_str());
   const MassProperties mp = massProperties(body);
   b.p_cog = X_BR.inverse() * mp.p_BCg;
   b.mass = mp.mass;

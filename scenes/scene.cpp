@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "engine/energy_audit.hpp"
 #include "engine/error.hpp"
 #include "engine/mesh_io.hpp"
 #include "engine/sha256.hpp"
@@ -592,6 +593,8 @@ std::unique_ptr<Simulation> buildSimulation(const SceneDef& def) {
     }
   }
   if (!def.criteria.empty()) sim->addInspector(std::make_unique<Criteria>(def.criteria));
+  // the work of every force source (summary section energy)
+  sim->addInspector(std::make_unique<EnergyAudit>(*sim));
   return sim;
 }
 

@@ -401,6 +401,33 @@ PanelHydrostatics panelHydrostatics(const PanelMesh& mesh) {
   return h;
 }
 
+void addDampingLid(PanelMesh& mesh, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double panel_size,
+                   double epsilon) {
+  if (!(panel_size > 0.0)) throw Error("addDampingLid: panel_size must be > 0");
+  if (!(hi.x() > lo.x() && hi.y() > lo.y())) throw Error("addDampingLid: the rectangle is empty (need max > min)");
+  if (!(epsilon >= 0.0) || !std::isfinite(epsilon)) throw Error("addDampingLid: epsilon must be >= 0");
+  const double z = -kLidDepthFraction * panel_size;
+  // an even number of cells each way: a rectangle centred on a symmetry plane then has no
+  // panel on it, so the solver keeps the plane
+  const auto cells = [&](double length) { return 2 * std::max(1, static_cast<int>(std::ceil(length / (2 * panel_size) - 1e-9))); };
+  const int nx = cells(hi.x() - lo.x()), ny = cells(hi.y() - lo.y());
+  const double hx = (hi.x() - lo.x()) / nx, hy = (hi.y() - lo.y()) / ny;
+  for (int ix = 0; ix < nx; ++ix) {
+    for (int iy = 0; iy < ny; ++iy) {
+      const double x0 = lo.x() + ix * hx, y0 = lo.y() + iy * hy;
+      // normals down: clockwise seen from above
+      Panel p = makePanel({Vec3(x0, y0, z), Vec3(x0, y0 + hy, z), Vec3(x0 + hx, y0 + hy, z), Vec3(x0 + hx, y0, z)}, true);
+      p.free_surface = true;
+      p.epsilon = epsilon;
+      mesh.panels.push_back(p);
+    }
+  }
+}
+
+double resolvedOmega(double max_panel_radius, double g) {
+  return std::sqrt(2.0 * M_PI * g / (8.0 * max_panel_radius));
+}
+
 double meanPanelSize(const PanelMesh& mesh) {
   double area = 0.0;
   for (const Panel& p : mesh.panels) area += p.area;

@@ -20,7 +20,11 @@ struct Panel {
   Vec3 normal = Vec3::UnitZ();   // unit, out of the body into the fluid
   double area = 0.0;             // [m^2]
   double radius = 0.0;           // largest centroid-to-vertex distance [m]
-  bool lid = false;              // interior waterplane panel
+  bool lid = false;              // interior waterplane panel, or a free-surface (damping lid) one
+  // a damping lid panel (lid too): exterior free surface, e.g. the gap between two hulls, where
+  // the solver imposes the dissipative condition d phi/dz = (omega^2/g)(1 + i epsilon) phi
+  bool free_surface = false;
+  double epsilon = 0.0;          // damping coefficient of that condition [-]
   bool triangle() const { return vertices[3] == vertices[2]; }
 };
 
@@ -52,6 +56,16 @@ PanelMesh panelsFromQuads(const std::vector<std::array<Vec3, 4>>& quads, const s
 // lid's image exactly, so the small gap costs no accuracy)
 inline constexpr double kLidDepthFraction = 1e-3;
 
+// append a damping lid: the free surface over the rectangle [lo, hi] (x, y in the mesh frame)
+// as free-surface panels of about panel_size [m] just below z = 0, normals down, with the
+// damping coefficient epsilon (>= 0). The free-surface condition there becomes dissipative,
+// d phi/dz = (omega^2/g)(1 + i epsilon) phi (a Rayleigh damping mu = epsilon omega of the free
+// surface, Chen 2005), which damps the resonance of the water trapped between two hulls; with
+// epsilon = 0 the panels change nothing. The rectangle must lie outside every hull. Throws Error
+// on an empty rectangle or a negative epsilon.
+void addDampingLid(PanelMesh& mesh, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double panel_size,
+                   double epsilon);
+
 // the side of a square of the mean panel area [m]: the default lid panel size
 double meanPanelSize(const PanelMesh& mesh);
 
@@ -78,6 +92,12 @@ struct MeshReport {
   double max_panel_radius = 0.0; // [m]
 };
 MeshReport checkMesh(const PanelMesh& mesh, double omega_max, double g);
+
+// The highest frequency a mesh resolves: a hull panel's radius (centroid to farthest vertex) at
+// most an eighth of the wavelength 2 pi g / omega^2 (Capytaine's rule), so
+// omega_res = sqrt(2 pi g / (8 r_max)) [rad/s]. The panel method solves no frequency above it:
+// the command and the scene solve leave those out with a warning.
+double resolvedOmega(double max_panel_radius, double g);
 
 // volume and waterplane properties from the hull panels alone (lid panels ignored), by the
 // divergence theorem with the waterplane closing the surface; exact for flat panels

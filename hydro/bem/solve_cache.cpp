@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -200,7 +201,9 @@ std::string solveKey(const std::vector<BemBody>& bodies, const SolveSettings& se
     t.integer(static_cast<long long>(b.mesh.panels.size())).line();
     for (const Panel& p : b.mesh.panels) {
       for (const Vec3& v : p.vertices) addVec(t, v);
-      t.integer(p.lid ? 1 : 0).line();
+      t.integer(p.lid ? 1 : 0);
+      if (p.free_surface) t.word("damping_lid").num(p.epsilon);
+      t.line();
     }
   }
   t.word("omegas");
@@ -414,6 +417,30 @@ fs::path defaultCacheDir() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "moonpool" / "bem";
   if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "moonpool" / "bem";
   return fs::path(".moonpool-cache") / "bem";
+}
+
+std::vector<double> resolvedFrequencies(const std::vector<double>& omegas, const std::vector<BemBody>& bodies, double g,
+                                        std::string* skipped) {
+  double limit = std::numeric_limits<double>::infinity();
+  double radius = 0.0;
+  for (const BemBody& b : bodies) {
+    const double r = checkMesh(b.mesh, 0.0, g).max_panel_radius;
+    if (resolvedOmega(r, g) < limit) {
+      limit = resolvedOmega(r, g);
+      radius = r;
+    }
+  }
+  std::vector<double> kept;
+  for (double w : omegas)
+    if (w <= limit) kept.push_back(w);
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "%zu of %zu frequencies lie above %.3g rad/s, the highest the panels resolve (largest panel radius "
+                "%.3g m, at most an eighth of the wavelength)",
+                omegas.size() - kept.size(), omegas.size(), limit, radius);
+  if (kept.empty()) throw Error(std::string(buf) + ": no frequency left; use finer panels or lower frequencies");
+  if (skipped) *skipped = kept.size() < omegas.size() ? std::string(buf) + ": not solved" : std::string();
+  return kept;
 }
 
 }  // namespace moonpool::hydro::bem

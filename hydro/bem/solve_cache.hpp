@@ -68,4 +68,9 @@ std::optional<FrequencyResult> readFrequencyFile(const std::filesystem::path& pa
 void writeDatabaseFile(const std::filesystem::path& path, const HydroDatabase& db);
 std::optional<HydroDatabase> readDatabaseFile(const std::filesystem::path& path);
 
+// the frequencies [rad/s] every body's panels resolve (bem::resolvedOmega, the coarsest body
+// decides); *skipped says what was left out (empty when nothing). Throws Error when none is left.
+std::vector<double> resolvedFrequencies(const std::vector<double>& omegas, const std::vector<BemBody>& bodies, double g,
+                                        std::string* skipped = nullptr);
+
 }  // namespace moonpool::hydro::bem

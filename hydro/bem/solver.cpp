@@ -140,7 +140,9 @@ void Solver::Impl::setUpSymmetry() {
   for (int g = 0; g < (1 << p_count); ++g) {
     for (std::size_t a = 0; a < fund.size(); ++a) {
       const int j = find(panels[fund[a]].centroid.cwiseProduct(mirrors[g]));
-      if (j < 0 || panels[j].lid != panels[fund[a]].lid) return;
+      if (j < 0 || panels[j].lid != panels[fund[a]].lid || panels[j].free_surface != panels[fund[a]].free_surface ||
+          panels[j].epsilon != panels[fund[a]].epsilon)
+        return;
       img[g][a] = j;
     }
   }
@@ -230,6 +232,11 @@ Eigen::MatrixXcd Solver::Impl::potentials(Limit limit, double k, bool with_lid, 
   auto t0 = std::chrono::steady_clock::now();
   std::vector<Eigen::MatrixXcd> S, K;
   assemble(limit, k, active, S, K);
+  // damping lid rows: d phi/dn + k (1 + i epsilon) phi = u (n = -z), i.e. K + k (1 + i eps) S
+  if (limit == Limit::finite)
+    for (int a = 0; a < m; ++a)
+      if (const Panel& f = panels[fundamental[active[a]]]; f.free_surface)
+        for (int p = 0; p < gs; ++p) K[p].row(a) += k * Complex(1.0, f.epsilon) * S[p].row(a);
   if (timing) timing->assembly_seconds = seconds(t0);
   Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(u.rows(), u.cols());
   for (int p = 0; p < gs; ++p) {
@@ -366,7 +373,9 @@ FrequencyResult Solver::solve(double omega, const std::vector<double>& headings)
         phi_i(j, h) = phi;
         dphi_i(j, h) = dn;
       }
-      u(j, nd + h) = p.lid ? Complex(0.0) : -dn;
+      // on a damping lid the incident wave leaves -i epsilon k Phi_I of the condition to the
+      // diffracted one (Phi_I itself satisfies d phi/dz = k phi)
+      u(j, nd + h) = p.free_surface ? -kI * p.epsilon * k * phi : p.lid ? Complex(0.0) : -dn;
     }
   }
   FrequencyResult r;

@@ -424,5 +424,60 @@ TEST(BemSolver, TwoBodiesCoupledSymmetricPassive) {
   EXPECT_NEAR(db.stiffness(2, 2), 1025.0 * 9.81 * kPi * 4.0, 3e-2 * 1025.0 * 9.81 * kPi * 4.0);  // faceted waterplane
 }
 
+// two boxes 20 x 6 x 3 m side by side with a 2 m gap: the water in the gap resonates (piston
+// mode, near omega^2 = g / (T + (b / pi)(1.5 - ln(pi b / 2L))) = 1.4 rad/s, Molin 2001), which
+// shows as a sharp peak of the heave damping; a damping lid on the gap's free surface
+std::vector<BemBody> boxesWithGap(double epsilon, bool damping_lid) {
+  std::vector<BemBody> bodies;
+  for (double y : {4.0, -4.0}) {
+    BemBody b;
+    b.mesh = makeBoxBargeHull(BoxBargeDef{20.0, 6.0, 3.0, 5.0, 1.0}).immersed;
+    addLid(b.mesh, 1.0);
+    for (Panel& p : b.mesh.panels) {
+      for (Vec3& v : p.vertices) v.y() += y;
+      p = makePanel(p.vertices, p.lid);
+    }
+    b.mesh.name = y > 0 ? "port" : "starboard";
+    b.p_ref = Vec3(0.0, y, 0.0);
+    bodies.push_back(b);
+  }
+  if (damping_lid) addDampingLid(bodies[0].mesh, Eigen::Vector2d(-10, -1), Eigen::Vector2d(10, 1), 1.0, epsilon);
+  return bodies;
+}
+
+TEST(BemSolver, DampingLidRemovesTheGapResonancePeak) {
+  const Solver none(boxesWithGap(0.0, false), SolveSettings{});
+  const Solver zero(boxesWithGap(0.0, true), SolveSettings{});
+  const Solver damped(boxesWithGap(0.2, true), SolveSettings{});
+  EXPECT_EQ(damped.systemInfo().symmetry_planes, 2);  // the lid keeps both planes
+  // epsilon = 0: the lid's sources vanish up to the discretisation (centroid collocation on
+  // panels 1e-3 of their size below z = 0; measured 1.2e-4 of the norm), so nothing changes
+  const FrequencyResult r0 = none.solve(1.2, {0.0}), rz = zero.solve(1.2, {0.0});
+  EXPECT_LT((rz.damping - r0.damping).norm(), 1e-3 * r0.damping.norm());
+  EXPECT_LT((rz.excitation - r0.excitation).norm(), 1e-3 * r0.excitation.norm());
+  // sweep the heave damping of one box through the resonance
+  std::vector<double> w, b_none, b_damped;
+  for (double x = 1.0; x <= 1.9001; x += 0.05) {
+    w.push_back(x);
+    b_none.push_back(none.solve(x, {}).damping(2, 2));
+    const FrequencyResult rd = damped.solve(x, {});
+    b_damped.push_back(rd.damping(2, 2));
+    // the lid dissipates: B of the pair stays positive semi-definite (1e-3 of its scale)
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (rd.damping + rd.damping.transpose()));
+    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * rd.damping.diagonal().cwiseAbs().maxCoeff()) << "omega " << x;
+  }
+  // peak over the band ends' mean: a resonance without the lid (> 2), lowered by the lid
+  const auto peakiness = [](const std::vector<double>& b) {
+    return *std::max_element(b.begin(), b.end()) / (0.5 * (b.front() + b.back()));
+  };
+  const std::size_t at = std::max_element(b_none.begin(), b_none.end()) - b_none.begin();
+  std::printf("gap resonance peak at %.2f rad/s: peak / ends %.3f without the lid, %.3f with epsilon 0.2\n", w[at],
+              peakiness(b_none), peakiness(b_damped));
+  EXPECT_GT(peakiness(b_none), 2.0) << "peak at " << w[at] << " rad/s";
+  EXPECT_LT(peakiness(b_damped), 0.75 * peakiness(b_none));
+  EXPECT_GT(at, 0u);
+  EXPECT_LT(at, w.size() - 1);
+}
+
 }  // namespace
 }  // namespace moonpool::hydro::bem

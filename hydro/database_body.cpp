@@ -240,8 +240,12 @@ DatabaseBodyModel::DatabaseBodyModel(const World& world, DatabaseBodyDef def, do
       std::string failures;
       for (const std::string& f : check.failures()) failures += " " + f + ";";
       if (check.valid_count < 2) throw Error(db.source + ": no valid radiation band:" + failures);
-      std::fprintf(stderr, "warning: %s:%s the radiation uses %.3g..%.3g rad/s with its tail above\n",
-                   db.source.c_str(), failures.c_str(), full.omega.front(), check.valid_omega_max);
+      if (check.valid_count == static_cast<int>(full.omega.size()))
+        std::fprintf(stderr, "warning: %s:%s the radiation uses the whole band (B passive)\n", db.source.c_str(),
+                     failures.c_str());
+      else
+        std::fprintf(stderr, "warning: %s:%s the radiation uses %.3g..%.3g rad/s with its tail above\n",
+                     db.source.c_str(), failures.c_str(), full.omega.front(), check.valid_omega_max);
     }
     radiation_band_ = radiation_band_ > 0.0 ? std::min(radiation_band_, check.valid_omega_max) : check.valid_omega_max;
     const HydroDatabase sub = bandLimited(full, check.valid_omega_max);

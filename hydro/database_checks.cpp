@@ -10,27 +10,6 @@ namespace moonpool::hydro {
 
 namespace {
 
-// S = diag(1/sqrt(peak_i)) of a matrix series; 0 for round-off dofs
-Eigen::VectorXd scaling(const HydroDatabase& db, const std::vector<Eigen::MatrixXd>& m) {
-  const int n = db.dofCount();
-  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n);
-  for (const Eigen::MatrixXd& x : m) peak = peak.cwiseMax(x.diagonal().cwiseAbs());
-  // kind of each dof: rigid translation, rigid rotation, generalized (each its own)
-  std::vector<int> kind(n, 2);
-  for (const BodyInfo& b : db.bodies)
-    for (int i = 0; i < std::min(6, b.dof_count); ++i) kind[b.dof_offset + i] = i < 3 ? 0 : 1;
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) {
-    double largest = 0.0;
-    for (int j = 0; j < n; ++j)
-      if (kind[j] == kind[i] && (kind[i] != 2 || j == i)) largest = std::max(largest, peak(j));
-    // a dof far smaller than the largest of its kind weighs as 1e-3 of it, so that its
-    // round-off (e.g. the yaw of a near-axisymmetric body) is not blown up to order one
-    if (peak(i) > 1e-6 * largest && peak(i) > 0.0) s(i) = 1.0 / std::sqrt(std::max(peak(i), 1e-3 * largest));
-  }
-  return s;
-}
-
 std::string band(const std::vector<double>& w) {
   char buf[96];
   if (w.size() == 1) std::snprintf(buf, sizeof buf, "%.3g rad/s", w.front());
@@ -40,10 +19,22 @@ std::string band(const std::vector<double>& w) {
 
 }  // namespace
 
+Eigen::VectorXd checkScaling(const HydroDatabase& db, const std::vector<Eigen::MatrixXd>& series) {
+  const int n = db.dofCount();
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(n);
+  for (const BodyInfo& b : db.bodies) {
+    const double length = b.has_volume && b.volume > 0.0 ? std::cbrt(b.volume) : 1.0;
+    for (int i = 3; i < std::min(6, b.dof_count); ++i) s(b.dof_offset + i) = 1.0 / length;
+  }
+  double peak = 0.0;
+  for (const Eigen::MatrixXd& x : series) peak = std::max(peak, (s.asDiagonal() * x * s.asDiagonal()).diagonal().cwiseAbs().maxCoeff());
+  return peak > 0.0 ? Eigen::VectorXd(s / std::sqrt(peak)) : s;
+}
+
 DatabaseCheck checkDatabase(const HydroDatabase& db, const DatabaseCheckDef& def) {
   DatabaseCheck c;
   if (!db.hasRadiation()) return c;
-  const Eigen::VectorXd sa = scaling(db, db.added_mass), sb = scaling(db, db.damping);
+  const Eigen::VectorXd sa = checkScaling(db, db.added_mass), sb = checkScaling(db, db.damping);
   bool valid = true;
   for (std::size_t k = 0; k < db.omega.size(); ++k) {
     FrequencyCheck f;
@@ -57,7 +48,7 @@ DatabaseCheck checkDatabase(const HydroDatabase& db, const DatabaseCheckDef& def
     f.max_eigen_b = eig.eigenvalues().maxCoeff();
     f.symmetric = f.asymmetry_a <= def.asymmetry_tolerance && f.asymmetry_b <= def.asymmetry_tolerance;
     f.passive = f.min_eigen_b >= -def.negative_tolerance;
-    valid = valid && f.ok();
+    valid = valid && f.passive;
     if (valid) {
       ++c.valid_count;
       c.valid_omega_max = f.omega;

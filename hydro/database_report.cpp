@@ -51,7 +51,7 @@ std::string inspectText(const HydroDatabase& db, const InspectOptions& options) 
       os << "checks: A and B symmetric, B positive semi-definite at every frequency\n";
     } else {
       for (const std::string& f : check.failures()) os << "check failed: " << f << "\n";
-      os << "valid band (what the radiation kernels use): "
+      os << "valid band (B passive: what the radiation kernels use): "
          << (check.valid_count > 0 ? std::to_string(db.omega.front()) + " to " + std::to_string(check.valid_omega_max) + " rad/s"
                                    : std::string("none"))
          << "\n";

@@ -8,6 +8,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "hydro/database_checks.hpp"
+
 namespace moonpool::hydro {
 
 namespace {
@@ -145,12 +147,15 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
   }
   windowed_ = def.window == KernelWindow::bartlett;
   if (def.window == KernelWindow::automatic) {
-    // the rectangle's passivity on the scaled matrices
-    Eigen::VectorXd peak = Eigen::VectorXd::Zero(n_);
-    for (const Eigen::MatrixXd& b : db.damping) peak = peak.cwiseMax(b.diagonal().cwiseAbs());
-    Eigen::VectorXd s = Eigen::VectorXd::Zero(n_);
-    for (int i = 0; i < n_; ++i)
-      if (peak(i) > 1e-6 * peak.maxCoeff()) s(i) = 1.0 / std::sqrt(peak(i));
+    // the rectangle's passivity in the database checks' metric, against the data's own: the
+    // window only where the truncation, not the data, makes the kernel feed energy in
+    const Eigen::VectorXd s = checkScaling(db, db.damping);
+    data_margin_ = 0.0;
+    for (const Eigen::MatrixXd& b : db.damping) {
+      const Eigen::MatrixXd x = s.asDiagonal() * b * s.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (x + x.transpose()), Eigen::EigenvaluesOnly);
+      data_margin_ = std::min(data_margin_, eig.eigenvalues()(0));
+    }
     margin_ = 0.0;
     const double top = 1.5 * kernel.bandLimit();
     for (double w = 0.005; w <= top; w += 0.005) {
@@ -158,7 +163,7 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
       const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(0.5 * (h + h.adjoint()), Eigen::EigenvaluesOnly);
       margin_ = std::min(margin_, eig.eigenvalues()(0));
     }
-    windowed_ = margin_ < -0.005;
+    windowed_ = margin_ < data_margin_ - DatabaseCheckDef{}.negative_tolerance;
   }
   if (windowed_)
     for (int j = 0; j < lags_; ++j) kernel_.block(0, j * n_, n_, n_) *= 1.0 - static_cast<double>(j) / (lags_ - 1);

@@ -70,9 +70,10 @@ Eigen::MatrixXd infiniteFrequencyAddedMass(const HydroDatabase& db, double t_max
 // 1 - t / T_mem has a non-negative transform (Fejer's kernel), so the windowed kernel's damping
 // is B smoothed by a positive weight of width ~ 2 pi / T_mem: positive semi-definite wherever
 // B is. Passive by construction, at the price of that smoothing (and of K(t) scaled down by
-// 1 - t / T_mem). automatic: the rectangle when the truncated kernel is passive (the smallest
-// eigenvalue of S (H + H^*) S / 2 over 0..1.5 times the band top, S = diag(1/sqrt(peak B_ii)),
-// is above -0.005), else the triangle.
+// 1 - t / T_mem). automatic: the rectangle unless the truncation makes the kernel less passive
+// than its data, i.e. unless the smallest eigenvalue of S (H + H^*) S / 2 over 0..1.5 times the
+// band top is more than the checks' tolerance (1 %) below the smallest of S sym(B) S over the
+// database's frequencies (S the metric of hydro/database_checks.hpp); then the triangle.
 enum class KernelWindow { automatic, rectangular, bartlett };
 
 struct ConvolutionDef {
@@ -101,6 +102,7 @@ class RadiationConvolution {
   Eigen::MatrixXcd transfer(double w) const;
   bool windowed() const { return windowed_; }          // the triangle window is applied
   double passivityMargin() const { return margin_; }  // smallest scaled eigenvalue of the rectangle's kernel [-]
+  double dataMargin() const { return data_margin_; }   // smallest scaled eigenvalue of the data's B [-]
 
  private:
   int n_ = 0;
@@ -109,6 +111,7 @@ class RadiationConvolution {
   int head_ = 0;              // slot of the newest sample
   bool windowed_ = false;
   double margin_ = 0.0;
+  double data_margin_ = 0.0;
   Eigen::MatrixXd kernel_;    // n x (n lags): block j = -dt w_j K(t_j)
   Eigen::VectorXd history_;   // doubled ring buffer, 2 lags samples of n
 };

@@ -1,5 +1,5 @@
 // Reciprocity and passivity checks of frequency-domain databases: a synthetic coupled database
-// with a known bad band, and R3's built-in coupled database.
+// with a known bad band, the public WAMIT databases, and R3's built-in coupled database.
 
 #include "hydro/database_checks.hpp"
 
@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "hydro/database_file.hpp"
+#include "hydro/wamit_reader.hpp"
+#include "tests/support/wamit_data.hpp"
 
 namespace moonpool::hydro {
 namespace {
@@ -49,6 +51,24 @@ TEST(DatabaseChecks, FindsTheBandWhereTheCoupledDampingIsNotPassive) {
   const HydroDatabase band = bandLimited(db, c.valid_omega_max);
   EXPECT_EQ(band.omega.size(), 3u);
   EXPECT_EQ(band.damping.size(), 3u);
+}
+
+// WAMIT's own databases pass inside their bands, in the one metric of all dofs (rotations as the
+// velocities they give at V^(1/3)): the two-body RM3 (12 coupled dofs) everywhere, the sphere up
+// to its last frequency, where its heave B turns negative (-1.9e3 kg/s at 8.4 rad/s), and the
+// hemisphere's rotations about its centre, which carry only round-off, do not fail it
+TEST(DatabaseChecks, PublicWamitDatabasesPassInsideTheirBands) {
+  MOONPOOL_REQUIRE_WAMIT_DATA();
+  const DatabaseCheck rm3 = checkDatabase(readWamit(test::wamitData("rm3_two_body/rm3")));
+  EXPECT_EQ(rm3.valid_count, static_cast<int>(rm3.frequencies.size()));
+  for (const FrequencyCheck& f : rm3.frequencies) EXPECT_GT(f.min_eigen_b, -0.01) << f.omega;
+  const DatabaseCheck sphere = checkDatabase(readWamit(test::wamitData("sphere_r5_depth50/sphere")));
+  EXPECT_EQ(sphere.valid_count, static_cast<int>(sphere.frequencies.size()) - 1);
+  EXPECT_NEAR(sphere.valid_omega_max, 8.38, 1e-4);  // 2 pi / period, to the file's 7 digits
+  for (const char* ok : {"barge_80x10x5/barge", "cylinder_depth3/cyl"})
+    EXPECT_TRUE(checkDatabase(readWamit(test::wamitData(ok))).ok()) << ok;
+  // the hemisphere fails from 7.4 rad/s on its translations (B11 < 0 at 8.35), not before
+  EXPECT_NEAR(checkDatabase(readWamit(test::wamitData("sphere_r1_deep/sphere"))).valid_omega_max, 7.35, 0.06);
 }
 
 // R3's coupled database (6 m panels, solved to 3 rad/s): the panels resolve waves up to about

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hydro/database_checks.hpp"
 #include "hydro/wamit_reader.hpp"
 #include "tests/support/wamit_data.hpp"
 
@@ -90,6 +91,58 @@ TEST(Retardation, ConvolutionIndependentOfTimeStep) {
   std::printf("convolution dt 0.05 vs 0.01: RMS relative %.4f %%\n", 100.0 * e);
   // trapezoid error ~ dt^2 K''/12 on a kernel of time scale ~1 s: well under 1 % at dt = 0.05
   EXPECT_LT(e, 0.01);
+}
+
+// one dof whose B is a resonance peak of half width g (a gap's piston mode) on a smooth floor
+HydroDatabase resonance(double g) {
+  HydroDatabase db;
+  db.source = "resonance";
+  db.bodies = {BodyInfo{"a", 0, 1}};
+  for (double w = 0.02; w <= 3.0 + 1e-9; w += 0.01) {
+    db.omega.push_back(w);
+    const double peak = 1.0 / (1.0 + ((w - 1.0) / g) * ((w - 1.0) / g));
+    db.damping.push_back(Eigen::MatrixXd::Constant(1, 1, 1e6 * (0.05 * w * std::exp(-w) + peak)));
+    db.added_mass.push_back(Eigen::MatrixXd::Constant(1, 1, 1e7));
+  }
+  return db;
+}
+
+// smallest Re H(w) of the discrete kernel over the band, relative to the largest B [-]
+double smallestDamping(const RadiationConvolution& conv) {
+  double m = 0.0;
+  for (double w = 0.005; w <= 4.0; w += 0.005) m = std::min(m, conv.transfer(w)(0, 0).real() / 1e6);
+  return m;
+}
+
+TEST(Retardation, WindowOnlyWhereTheTruncationIsNotPassive) {
+  // a peak of half width 0.01 rad/s rings for ~1/g = 100 s: cut at 20 s, the rectangle's sinc
+  // lobes make Re H negative (measured -0.019 of the peak, beyond the checks' 1 %); the
+  // triangle's transform is positive
+  ConvolutionDef def{0.05, 20.0, {}};
+  def.window = KernelWindow::rectangular;
+  const double cut = smallestDamping(RadiationConvolution(resonance(0.01), def));
+  def.window = KernelWindow::automatic;
+  const RadiationConvolution ringing(resonance(0.01), def);
+  std::printf("ringing kernel: rectangle %.4f, automatic %s %.4f\n", cut, ringing.windowed() ? "triangle" : "rectangle",
+              smallestDamping(ringing));
+  EXPECT_LT(cut, -0.01);
+  EXPECT_TRUE(ringing.windowed());
+  // 1e-3 of the peak: the trapezoid's sampling of the windowed kernel, not the window, is left
+  EXPECT_GT(smallestDamping(ringing), -1e-3);
+  // a broad peak (half width 0.5 rad/s) has decayed long before 20 s: the kernel is kept whole
+  const RadiationConvolution smooth(resonance(0.5), def);
+  EXPECT_FALSE(smooth.windowed());
+  EXPECT_GT(smooth.passivityMargin(), smooth.dataMargin() - 0.01);
+}
+
+TEST(Retardation, PublicDatabaseKeepsItsWholeKernel) {
+  MOONPOOL_REQUIRE_WAMIT_DATA();
+  // the sphere's B is passive to 8.38 rad/s (hydro/database_checks): the truncation at 40 s
+  // keeps it so to the checks' 1 %, so the kernel is not windowed (the accuracy tests rely on it)
+  const HydroDatabase db = bandLimited(readWamit(data("sphere_r5_depth50/sphere")), 8.381);
+  const RadiationConvolution conv(db, {0.05, 40.0, {}});
+  std::printf("sphere: truncated kernel's margin %.4f, data's %.4f\n", conv.passivityMargin(), conv.dataMargin());
+  EXPECT_FALSE(conv.windowed());
 }
 
 TEST(Retardation, DefValidation) {

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+#include "hydro/database_checks.hpp"
 
 namespace moonpool::hydro {
 
@@ -135,16 +140,45 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
   n_ = kernel.dofCount();
   dt_ = def.dt;
   lags_ = static_cast<int>(std::round(def.memory / def.dt)) + 1;
-  Eigen::MatrixXd blocks(n_, n_ * lags_);
+  kernel_.resize(n_, n_ * lags_);
   for (int j = 0; j < lags_; ++j) {
     const double w = (j == 0 || j == lags_ - 1) ? 0.5 : 1.0;
-    blocks.block(0, j * n_, n_, n_) = (-dt_ * w) * kernel.at(j * dt_);
+    kernel_.block(0, j * n_, n_, n_) = (-dt_ * w) * kernel.at(j * dt_);
   }
-  sum_.emplace(blocks, n_);
+  windowed_ = def.window == KernelWindow::bartlett;
+  if (def.window == KernelWindow::automatic) {
+    // the rectangle's passivity in the database checks' metric, against the data's own: the
+    // window only where the truncation, not the data, makes the kernel feed energy in
+    const Eigen::VectorXd s = checkScaling(db, db.damping);
+    data_margin_ = 0.0;
+    for (const Eigen::MatrixXd& b : db.damping) {
+      const Eigen::MatrixXd x = s.asDiagonal() * b * s.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (x + x.transpose()), Eigen::EigenvaluesOnly);
+      data_margin_ = std::min(data_margin_, eig.eigenvalues()(0));
+    }
+    margin_ = 0.0;
+    const double top = 1.5 * kernel.bandLimit();
+    for (double w = 0.005; w <= top; w += 0.005) {
+      const Eigen::MatrixXcd h = s.asDiagonal() * transfer(w) * s.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(0.5 * (h + h.adjoint()), Eigen::EigenvaluesOnly);
+      margin_ = std::min(margin_, eig.eigenvalues()(0));
+    }
+    windowed_ = margin_ < data_margin_ - DatabaseCheckDef{}.negative_tolerance;
+  }
+  if (windowed_)
+    for (int j = 0; j < lags_; ++j) kernel_.block(0, j * n_, n_, n_) *= 1.0 - static_cast<double>(j) / (lags_ - 1);
+  sum_.emplace(kernel_, n_);
 }
 
 void RadiationConvolution::reset() { sum_->reset(); }
 
 Eigen::VectorXd RadiationConvolution::step(const Eigen::VectorXd& v) { return sum_->push(v); }
+
+Eigen::MatrixXcd RadiationConvolution::transfer(double w) const {
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n_, n_);
+  for (int j = 0; j < lags_; ++j)
+    h -= kernel_.block(0, j * n_, n_, n_).cast<std::complex<double>>() * std::polar(1.0, -w * j * dt_);
+  return h;
+}
 
 }  // namespace moonpool::hydro

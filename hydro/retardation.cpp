@@ -158,8 +158,10 @@ RadiationConvolution::RadiationConvolution(const HydroDatabase& db, const Convol
     }
     margin_ = 0.0;
     const double top = 1.5 * kernel.bandLimit();
-    for (double w = 0.005; w <= top; w += 0.005) {
-      const Eigen::MatrixXcd h = s.asDiagonal() * transfer(w) * s.asDiagonal();
+    std::vector<double> ws;
+    for (double w = 0.005; w <= top; w += 0.005) ws.push_back(w);
+    for (const Eigen::MatrixXcd& hw : transfers(ws)) {
+      const Eigen::MatrixXcd h = s.asDiagonal() * hw * s.asDiagonal();
       const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(0.5 * (h + h.adjoint()), Eigen::EigenvaluesOnly);
       margin_ = std::min(margin_, eig.eigenvalues()(0));
     }
@@ -174,11 +176,34 @@ void RadiationConvolution::reset() { sum_->reset(); }
 
 Eigen::VectorXd RadiationConvolution::step(const Eigen::VectorXd& v) { return sum_->push(v); }
 
-Eigen::MatrixXcd RadiationConvolution::transfer(double w) const {
-  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n_, n_);
-  for (int j = 0; j < lags_; ++j)
-    h -= kernel_.block(0, j * n_, n_, n_).cast<std::complex<double>>() * std::polar(1.0, -w * j * dt_);
-  return h;
+Eigen::MatrixXcd RadiationConvolution::transfer(double w) const { return transfers({w}).front(); }
+
+std::vector<Eigen::MatrixXcd> RadiationConvolution::transfers(const std::vector<double>& ws) const {
+  // the blocks laid side by side are, column-major, an (n^2 x lags) matrix whose row r + c n is
+  // entry (r, c) of every lag: H = -K C + i K S with C, S the cos and sin of w t_j, frequencies
+  // in chunks so that one product covers many of them
+  const Eigen::Map<const Eigen::MatrixXd> k(kernel_.data(), n_ * n_, lags_);
+  constexpr std::size_t kChunk = 64;
+  std::vector<Eigen::MatrixXcd> out;
+  out.reserve(ws.size());
+  for (std::size_t first = 0; first < ws.size(); first += kChunk) {
+    const std::size_t m = std::min(kChunk, ws.size() - first);
+    Eigen::MatrixXd c(lags_, m), s(lags_, m);
+    for (std::size_t q = 0; q < m; ++q)
+      for (int j = 0; j < lags_; ++j) {
+        const double a = ws[first + q] * j * dt_;
+        c(j, q) = std::cos(a);
+        s(j, q) = std::sin(a);
+      }
+    const Eigen::MatrixXd re = -(k * c), im = k * s;
+    for (std::size_t q = 0; q < m; ++q) {
+      Eigen::MatrixXcd h(n_, n_);
+      h.real() = Eigen::Map<const Eigen::MatrixXd>(re.col(q).data(), n_, n_);
+      h.imag() = Eigen::Map<const Eigen::MatrixXd>(im.col(q).data(), n_, n_);
+      out.push_back(std::move(h));
+    }
+  }
+  return out;
 }
 
 }  // namespace moonpool::hydro

@@ -103,6 +103,7 @@ class RadiationConvolution {
   // the discrete kernel's transfer function H(w) = dt sum_j w_j K(t_j) e^{-i w t_j}: the force is
   // -H v for v = Re{v e^{i w t}} [kg/s, ...]. Passive when H + H^* is positive semi-definite.
   Eigen::MatrixXcd transfer(double w) const;
+  std::vector<Eigen::MatrixXcd> transfers(const std::vector<double>& ws) const;  // at many w at once
   bool windowed() const { return windowed_; }          // the triangle window is applied
   double passivityMargin() const { return margin_; }  // smallest scaled eigenvalue of the rectangle's kernel [-]
   double dataMargin() const { return data_margin_; }   // smallest scaled eigenvalue of the data's B [-]

@@ -16,6 +16,8 @@ find_package(PkgConfig REQUIRED)
 # single-precision one (see README, "Dependencies").
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
+# HDF5 time series (timeseries.h5), for the engine and the study reader's fuzz target
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp 5.2 CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)

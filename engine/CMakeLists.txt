@@ -1,6 +1,3 @@
-# HDF5 time series (timeseries.h5)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-
 add_library(moonpool_engine
   body_def.cpp
   channels.cpp

@@ -8,6 +8,7 @@ add_library(moonpool_scenes
   mating.cpp
   mooring.cpp
   operations.cpp
+  criteria.cpp
   positioning.cpp
   references.cpp
   reference.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // The lifting and inspection keys of a scene: `lifting:` (cranes, wires with their winches,
-// slings, tuggers), `contacts:` (what the contact monitor watches) and `criteria:`.
+// slings, tuggers) and `contacts:` (what the contact monitor watches); `criteria:` is
+// scenes/criteria.hpp.
 
 #include <optional>
 #include <vector>
@@ -8,14 +9,12 @@
 #include "crane/lifting_gear.hpp"
 #include "crane/operation.hpp"
 #include "engine/contact_monitor.hpp"
-#include "engine/criteria.hpp"
 #include "scenes/reader.hpp"
 
 namespace moonpool::scene {
 
 crane::LiftingGearDef readLifting(Reader& r);
 ContactMonitorDef readContacts(Reader& r);
-std::vector<CriterionDef> readCriteria(Reader& parent, const std::string& key);
 std::vector<crane::ActionDef> readOperation(Reader& parent, const std::string& key);
 
 }  // namespace moonpool::scene

@@ -19,6 +19,7 @@
 #include "hydro/ocean.hpp"
 #include "render/run_video.hpp"
 #include "scenes/environment.hpp"
+#include "scenes/criteria.hpp"
 #include "scenes/operations.hpp"
 #include "scenes/references.hpp"
 #include "station/dynamic_positioning.hpp"

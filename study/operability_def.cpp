@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "engine/error.hpp"
-#include "scenes/operations.hpp"
+#include "scenes/criteria.hpp"
 
 namespace moonpool::study {
 

@@ -29,6 +29,8 @@ moonpool_fuzz(panel_mesh_reader SOURCES hydro/bem/mesh_formats.cpp hydro/bem/pan
               LIBS fuzz_mesh_files Eigen3::Eigen assimp::assimp)
 moonpool_fuzz(mesh_loader LIBS fuzz_mesh_files Eigen3::Eigen assimp::assimp)
 moonpool_fuzz(metocean_record SOURCES study/metocean_record.cpp scenes/scene_tree.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen)
-moonpool_fuzz(study_file SOURCES study/study_def.cpp study/expression.cpp scenes/scene_tree.cpp scenes/reader.cpp
-              scenes/catalog.cpp engine/results.cpp LIBS PkgConfig::YAMLCPP Eigen3::Eigen nlohmann_json::nlohmann_json)
+moonpool_fuzz(study_file SOURCES study/study_def.cpp study/expression.cpp study/operability_def.cpp
+              study/operability_search.cpp scenes/scene_tree.cpp scenes/reader.cpp scenes/criteria.cpp engine/criteria.cpp
+              scenes/catalog.cpp engine/results.cpp engine/timeseries_h5.cpp
+              LIBS PkgConfig::YAMLCPP Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::HDF5)
 target_compile_definitions(fuzz_study_file PRIVATE MOONPOOL_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

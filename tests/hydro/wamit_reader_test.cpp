@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace moonpool::hydro {
 namespace {
@@ -121,7 +122,8 @@ TEST(WamitReader, InterpolationIsLinear) {
 
 class Malformed : public ::testing::Test {
  protected:
-  fs::path dir_ = fs::temp_directory_path() / "moonpool_wamit_reader_test";
+  // one folder per test process: CTest runs the tests of this file in parallel processes
+  fs::path dir_ = fs::temp_directory_path() / ("moonpool_wamit_reader_test_" + std::to_string(getpid()));
   void SetUp() override { fs::create_directories(dir_); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const char* name, const char* text) {

@@ -8,6 +8,7 @@ add_library(moonpool_render
   gl_context.cpp
   gl_functions.cpp
   image.cpp
+  gnuplot.cpp
   plots.cpp
   renderer.cpp
   report.cpp

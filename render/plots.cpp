@@ -16,7 +16,7 @@
 
 #include "engine/error.hpp"
 #include "engine/timeseries_h5.hpp"
-#include "render/video_writer.hpp"
+#include "render/gnuplot.hpp"
 
 namespace moonpool::render {
 
@@ -57,21 +57,6 @@ std::string formatDouble(double v) {
   return std::string(buf, r.ptr);
 }
 
-// a gnuplot single-quoted string: '' stands for ', control characters become spaces
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) {
-    if (c == '\'') {
-      q += "''";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      q += ' ';
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
 std::string fileSafe(const std::string& text) {
   std::string s;
   for (const char c : text) {
@@ -88,17 +73,6 @@ std::string motionBody(const std::string& name, const std::vector<std::string>& 
   }
   return {};
 }
-
-// removes the temporary files when it goes out of scope, also on errors
-struct TempFiles {
-  std::vector<fs::path> paths;
-  ~TempFiles() {
-    for (const fs::path& p : paths) {
-      std::error_code ec;
-      fs::remove(p, ec);
-    }
-  }
-};
 
 struct PlotEvent {
   double t = 0.0;  // [s]
@@ -376,7 +350,7 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
   const std::vector<PlotSpec> plan = planPlots(series, units);
   if (plan.empty() || series.t.empty()) return {};
 
-  TempFiles temp;
+  ScratchFiles temp;
   const std::string tag = ".moonpool_plots_" + std::to_string(getpid());
   const fs::path data_path = run_dir / (tag + ".dat");
   const fs::path script_path = run_dir / (tag + ".gp");
@@ -457,8 +431,8 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
     const auto screen = [&](double px_from_top) { return formatDouble(1.0 - px_from_top / height_px); };
     gp << "set terminal pngcairo size " << def.width << "," << std::lround(height_px)
        << " noenhanced background '#ffffff' font 'sans,10'\n"
-       << "set output " << quoted(png.string()) << "\n"
-       << "set multiplot title " << quoted(plan[first].title) << " font ',12'\n";
+       << "set output " << gnuplotQuoted(png.string()) << "\n"
+       << "set multiplot title " << gnuplotQuoted(plan[first].title) << " font ',12'\n";
     double y = title_px;
     if (!types.empty()) {
       gp << "$events << EOD\n";
@@ -466,7 +440,7 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
       gp << "EOD\n"
          << "set tmargin at screen " << screen(y) << "\nset bmargin at screen " << screen(y + lane_px - 4.0) << "\n"
          << "set yrange [" << types.size() << ".5:0.5]\nset ytics (";  // the first type on top
-      for (std::size_t k = 0; k < types.size(); ++k) gp << (k ? ", " : "") << quoted(types[k]) << " " << k + 1;
+      for (std::size_t k = 0; k < types.size(); ++k) gp << (k ? ", " : "") << gnuplotQuoted(types[k]) << " " << k + 1;
       gp << ") font ',9'\nset format x ''\nunset xlabel\nunset ylabel\nunset key\nset grid xtics ytics\n"
          << "plot $events using 1:2 with points pt 9 ps 1.3 lc rgb '" << kEventColour << "' notitle\n"
          << "set yrange [*:*]\nset ytics autofreq font ',10'\n";
@@ -476,7 +450,7 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
       const PlotSpec& p = plan[i];
       const bool last = i + 1 == end;
       gp << "set tmargin at screen " << screen(y + gap_px) << "\nset bmargin at screen " << screen(y + gap_px + panel_px)
-         << "\nset ylabel " << quoted(p.y_label) << "\n"
+         << "\nset ylabel " << gnuplotQuoted(p.y_label) << "\n"
          << (last ? "set format x '%g'\nset xlabel 't [s]'\n" : "set format x ''\nunset xlabel\n")
          << "set key outside right top\nset grid xtics ytics\n"
          // headroom above and below so that a flat peak does not hide in the border
@@ -488,8 +462,8 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
                                               : "($" + std::to_string(col) + "*" + formatDouble(p.scale) + ")";
         const std::string rgb = k < p.colours.size() ? p.colours[k] : kPalette[k % std::size(kPalette)];
         const std::string key = k < p.keys.size() ? p.keys[k] : series.names[p.columns[k]];
-        gp << (k ? ", \\\n     " : "") << quoted(data_path.string()) << " using 1:" << yv
-           << " with lines lw 1.5 lc rgb '" << rgb << "' title " << quoted(key);
+        gp << (k ? ", \\\n     " : "") << gnuplotQuoted(data_path.string()) << " using 1:" << yv
+           << " with lines lw 1.5 lc rgb '" << rgb << "' title " << gnuplotQuoted(key);
       }
       gp << "\nset offsets 0, 0, 0, 0\n";
       y += gap_px + panel_px;
@@ -509,17 +483,8 @@ std::vector<PlotFile> writePlots(const fs::path& run_dir_in, const PlotsDef& def
     std::error_code ec;
     fs::remove(f.path, ec);
   }
-  ProgramResult result;
-  try {
-    result = runProgram({def.program, script_path.string()});
-  } catch (const VideoError& e) {
-    throw PlotError(std::string("cannot make plots: ") + e.what() + " (Debian package gnuplot-nox)");
-  }
-  if (result.exit_code != 0) {
-    std::string tail = result.stderr_text;
-    if (tail.size() > 2000) tail = "..." + tail.substr(tail.size() - 2000);
-    throw PlotError("gnuplot failed with exit status " + std::to_string(result.exit_code) + ": " + tail);
-  }
+  if (const std::string failed = runGnuplot(script_path, def.program); !failed.empty())
+    throw PlotError("cannot make plots: " + failed);
   for (const PlotFile& f : files) {
     std::error_code ec;
     if (fs::file_size(f.path, ec) == 0 || ec) throw PlotError("gnuplot did not write " + f.path.string());

@@ -10,7 +10,7 @@
 
 #include "engine/error.hpp"
 #include "render/report.hpp"
-#include "render/video_writer.hpp"
+#include "render/gnuplot.hpp"
 
 namespace moonpool::study {
 namespace {
@@ -26,30 +26,12 @@ std::string num(double v) {
   return buf;
 }
 
-// a gnuplot single-quoted string
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) q += c == '\'' ? std::string("''") : std::string(1, c == '\n' ? ' ' : c);
-  return q + "'";
-}
-
 // a gnuplot data-file string field
 std::string field(const std::string& text) {
   std::string q = "\"";
   for (const char c : text) q += c == '"' || c == '\n' ? '\'' : c;
   return q + "\"";
 }
-
-// removes the temporary files when it goes out of scope, also on errors
-struct TempFiles {
-  std::vector<fs::path> paths;
-  ~TempFiles() {
-    for (const fs::path& p : paths) {
-      std::error_code ec;
-      fs::remove(p, ec);
-    }
-  }
-};
 
 }  // namespace
 
@@ -58,7 +40,8 @@ fs::path writeOperabilityPlot(const fs::path& out_dir_in, const OperabilitySumma
   fs::create_directories(dir);
   const std::string tag = ".moonpool_operability_" + std::to_string(getpid());
   const fs::path lines = dir / (tag + "_lines.dat"), empty = dir / (tag + "_empty.dat"), script = dir / (tag + ".gp");
-  TempFiles temp{{lines, empty, script}};
+  render::ScratchFiles temp;
+  temp.paths = {lines, empty, script};
   std::vector<double> headings;
   for (const OperabilityCell& c : s.cells)
     if (std::find(headings.begin(), headings.end(), c.heading_deg) == headings.end()) headings.push_back(c.heading_deg);
@@ -90,17 +73,17 @@ fs::path writeOperabilityPlot(const fs::path& out_dir_in, const OperabilitySumma
   std::ofstream gp(script, std::ios::binary);
   gp << "set terminal pngcairo size 900,520 noenhanced background '#ffffff' font 'sans,10'\n"
      << "set grid lc rgb '#dddddd'\nset key outside right top\n"
-     << "set output " << quoted(png.string()) << "\n"
-     << "set title " << quoted("Operability: the largest Hs allowed (grid step " + num(s.tolerance_m) + " m, " +
+     << "set output " << render::gnuplotQuoted(png.string()) << "\n"
+     << "set title " << render::gnuplotQuoted("Operability: the largest Hs allowed (grid step " + num(s.tolerance_m) + " m, " +
                                s.combine + "); labels: the governing criterion") << "\n"
      << "set xlabel 'Tp [s]'\nset ylabel 'Hs_max [m]'\nset yrange [0:*]\n"
      << "set offsets graph 0.05, graph 0.05, graph 0.12, 0\nplot ";
   for (std::size_t i = 0; i < headings.size(); ++i)
-    gp << (i ? ", \\\n     " : "") << quoted(lines.string()) << " index " << i
-       << " using 1:2 with linespoints lw 1.5 pt 7 title " << quoted("heading " + num(headings[i]) + " deg") << ", '' index "
+    gp << (i ? ", \\\n     " : "") << render::gnuplotQuoted(lines.string()) << " index " << i
+       << " using 1:2 with linespoints lw 1.5 pt 7 title " << render::gnuplotQuoted("heading " + num(headings[i]) + " deg") << ", '' index "
        << i << " using 1:2:3 with labels offset 0,0.9 font ',8' notitle";
   if (any_empty)
-    gp << ", \\\n     " << quoted(empty.string())
+    gp << ", \\\n     " << render::gnuplotQuoted(empty.string())
        << " using 1:2 with points pt 2 ps 1.6 lc rgb '#b00000' title 'empty: the lowest Hs fails', '' using 1:2:3 "
           "with labels offset 0,0.9 font ',8' tc rgb '#b00000' notitle";
   gp << "\nset output\n";
@@ -108,13 +91,8 @@ fs::path writeOperabilityPlot(const fs::path& out_dir_in, const OperabilitySumma
   if (!gp) throw Error("cannot write " + script.string());
   std::error_code ec;
   fs::remove(png, ec);
-  render::ProgramResult r;
-  try {
-    r = render::runProgram({"gnuplot", script.string()});
-  } catch (const render::VideoError& e) {
-    throw Error(std::string("cannot make the operability plot: ") + e.what() + " (Debian package gnuplot-nox)");
-  }
-  if (r.exit_code != 0) throw Error("gnuplot failed with exit status " + std::to_string(r.exit_code) + ": " + r.stderr_text);
+  if (const std::string failed = render::runGnuplot(script); !failed.empty())
+    throw Error("cannot make the operability plot: " + failed);
   return png;
 }
 

@@ -8,23 +8,12 @@
 #include <fstream>
 
 #include "engine/error.hpp"
-#include "render/video_writer.hpp"
+#include "render/gnuplot.hpp"
 
 namespace moonpool::study {
 namespace {
 
 namespace fs = std::filesystem;
-
-// removes the temporary files when it goes out of scope, also on errors
-struct TempFiles {
-  std::vector<fs::path> paths;
-  ~TempFiles() {
-    for (const fs::path& p : paths) {
-      std::error_code ec;
-      fs::remove(p, ec);
-    }
-  }
-};
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "NaN";
@@ -33,19 +22,12 @@ std::string num(double v) {
   return buf;
 }
 
-// a gnuplot single-quoted string
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (const char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
 }  // namespace
 
 std::vector<fs::path> writeWeatherPlots(const fs::path& out_dir_in, const WeatherAnalysis& a) {
   const fs::path out_dir = fs::absolute(out_dir_in);
   const std::string tag = ".moonpool_weather_" + std::to_string(getpid());
-  TempFiles temp;
+  render::ScratchFiles temp;
   const fs::path series = out_dir / (tag + "_series.dat"), monthly = out_dir / (tag + "_monthly.dat"),
                  script = out_dir / (tag + ".gp");
   temp.paths = {series, monthly, script};
@@ -76,21 +58,21 @@ std::vector<fs::path> writeWeatherPlots(const fs::path& out_dir_in, const Weathe
   std::ofstream gp(script, std::ios::binary);
   gp << "set terminal pngcairo size 1400,480 noenhanced background '#ffffff' font 'sans,10'\n"
      << "set grid lc rgb '#dddddd'\nset key outside right top\n"
-     << "set output " << quoted(hs_png.string()) << "\n"
-     << "set title " << quoted(title + ": Hs, its limit and the workable starts (Tpop " +
+     << "set output " << render::gnuplotQuoted(hs_png.string()) << "\n"
+     << "set title " << render::gnuplotQuoted(title + ": Hs, its limit and the workable starts (Tpop " +
                                num(a.cadence_h * static_cast<double>(a.records_per_tpop)) + " h)") << "\n"
      << "set xdata time\nset timefmt '%s'\nset format x '%Y-%m-%d'\nset xtics rotate by -30\n"
      << "set xrange ['" << s.front().t << "':'" << s.back().t << "']\n"
      << "set ylabel 'Hs [m]'\nset yrange [0:" << num(hs_top) << "]\n"
      << "set boxwidth " << num(width_s) << " absolute\n"
-     << "plot " << quoted(series.string()) << " using 1:4 with boxes fs solid 0.35 noborder lc rgb '#2ca02c' title 'workable start', \\\n"
+     << "plot " << render::gnuplotQuoted(series.string()) << " using 1:4 with boxes fs solid 0.35 noborder lc rgb '#2ca02c' title 'workable start', \\\n"
      << "     '' using 1:2 with lines lw 1 lc rgb '#1f77b4' title 'Hs', \\\n"
      << "     '' using 1:3 with lines lw 1 dt 2 lc rgb '#d62728' title 'limit (alpha x Hs_max)'\n"
-     << "set output " << quoted(monthly_png.string()) << "\n"
+     << "set output " << render::gnuplotQuoted(monthly_png.string()) << "\n"
      << "unset xdata\nset autoscale x\nset format x '%g'\nset xtics norotate\nset boxwidth 0.7 relative\n"
-     << "set title " << quoted(title + ": workable start fraction per month") << "\n"
+     << "set title " << render::gnuplotQuoted(title + ": workable start fraction per month") << "\n"
      << "set ylabel 'workable start fraction [-]'\nset yrange [0:1.05]\nset key off\n"
-     << "plot " << quoted(monthly.string()) << " using 1:3:xtic(2) with boxes fs solid 0.6 lc rgb '#1f77b4'\n"
+     << "plot " << render::gnuplotQuoted(monthly.string()) << " using 1:3:xtic(2) with boxes fs solid 0.6 lc rgb '#1f77b4'\n"
      << "set output\n";
   gp.close();
   if (!gp) throw Error("cannot write " + script.string());
@@ -98,13 +80,8 @@ std::vector<fs::path> writeWeatherPlots(const fs::path& out_dir_in, const Weathe
     std::error_code ec;
     fs::remove(p, ec);
   }
-  render::ProgramResult r;
-  try {
-    r = render::runProgram({"gnuplot", script.string()});
-  } catch (const render::VideoError& e) {
-    throw Error(std::string("cannot make the weather plots: ") + e.what() + " (Debian package gnuplot-nox)");
-  }
-  if (r.exit_code != 0) throw Error("gnuplot failed with exit status " + std::to_string(r.exit_code) + ": " + r.stderr_text);
+  if (const std::string failed = render::runGnuplot(script); !failed.empty())
+    throw Error("cannot make the weather plots: " + failed);
   return {hs_png, monthly_png};
 }
 

@@ -78,15 +78,8 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--only", study_req.only, "run only this case (its id or a prefix of it)");
   study_cmd->add_option("--timeseries", study_req.timeseries, "each case's time-series format: hdf5 (the default) or csv")
       ->check(CLI::IsMember({"csv", "hdf5"}));
-  study_cmd->add_flag("--slurm", study_req.slurm, "submit the cases not yet completed to Slurm as one job array");
+  cli::addSlurmOptions(*study_cmd, study_req.slurm, study_req.slurm_options);
   study_cmd->add_flag("--wait", study_req.wait, "with --slurm: wait for the job array, then collect the results");
-  study_cmd->add_option("--partition", study_req.slurm_options.partition, "with --slurm: sbatch --partition");
-  study_cmd->add_option("--time", study_req.slurm_options.time, "with --slurm: time limit per case (sbatch --time)");
-  study_cmd->add_option("--mem", study_req.slurm_options.mem, "with --slurm: memory per case (sbatch --mem)");
-  study_cmd->add_option("--throttle", study_req.slurm_options.throttle, "with --slurm: at most N cases at once (--array=...%N)")
-      ->check(CLI::PositiveNumber);
-  study_cmd->add_option("--sbatch", study_req.slurm_options.sbatch_args,
-                        "with --slurm: a further sbatch option, passed as it is: --sbatch=--account=ocean");
   auto* status_cmd = study_cmd->add_subcommand("status", "what is done, running, failed and left in a study folder");
   status_cmd->add_option("dir", status_dir, "the study folder")->required();
   auto* collect_cmd = study_cmd->add_subcommand("collect", "write a study folder's results again from its cases");
@@ -167,10 +160,8 @@ int main(int argc, char** argv) {
     if (*study_cmd) {
       if (study_req.study.empty()) throw Error("study: name a study file or a built-in study (moonpool studies)");
       if (!study_out.empty()) study_req.out = study_out;
-      if (!study_req.slurm && (study_req.wait || !study_req.slurm_options.partition.empty() ||
-                               !study_req.slurm_options.time.empty() || !study_req.slurm_options.mem.empty() ||
-                               study_req.slurm_options.throttle > 0 || !study_req.slurm_options.sbatch_args.empty()))
-        throw Error("study: --wait, --partition, --time, --mem, --throttle and --sbatch go with --slurm");
+      if (study_req.wait && !study_req.slurm) throw Error("study: --wait goes with --slurm");
+      cli::requireSlurm("study", study_req.slurm, study_req.slurm_options);
       return cli::runStudy(study_req);
     }
     if (*operability_cmd) return cli::runOperability(operability_req);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli/progress.hpp"
+#include "cli/study.hpp"
 #include "engine/error.hpp"
 #include "study/catalog.hpp"
 #include "study/operability_report.hpp"
@@ -44,14 +45,7 @@ CLI::App* addOperabilityCommand(CLI::App& app, OperabilityRequest& req) {
   cmd->add_option("--out", req.out, "study folder (default studies/<study>/); a second run resumes there");
   cmd->add_option("--jobs", req.jobs, "cases at once (default: the number of cores)");
   cmd->add_option("--set", req.overrides, "override a key of every case's scene");
-  cmd->add_flag("--slurm", req.slurm, "run every round as one Slurm job array and wait for it");
-  cmd->add_option("--partition", req.slurm_options.partition, "with --slurm: sbatch --partition");
-  cmd->add_option("--time", req.slurm_options.time, "with --slurm: time limit per case (sbatch --time)");
-  cmd->add_option("--mem", req.slurm_options.mem, "with --slurm: memory per case (sbatch --mem)");
-  cmd->add_option("--throttle", req.slurm_options.throttle, "with --slurm: at most N cases at once (--array=...%N)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--sbatch", req.slurm_options.sbatch_args,
-                  "with --slurm: a further sbatch option, passed as it is: --sbatch=--account=ocean");
+  addSlurmOptions(*cmd, req.slurm, req.slurm_options);  // every round one job array, waited for
   return cmd;
 }
 
@@ -93,10 +87,7 @@ int runOperability(const OperabilityRequest& req) {
                  cases.size(), already);
     progress = std::make_unique<CaseProgress>("operability " + def.name + " round " + std::to_string(round), already);
   };
-  if (!req.slurm && (!req.slurm_options.partition.empty() || !req.slurm_options.time.empty() ||
-                     !req.slurm_options.mem.empty() || req.slurm_options.throttle > 0 ||
-                     !req.slurm_options.sbatch_args.empty()))
-    throw Error("operability: --partition, --time, --mem, --throttle and --sbatch go with --slurm");
+  requireSlurm("operability", req.slurm, req.slurm_options);
   // every round goes to this one function: the local runner, or one Slurm job array a round
   const study::CaseBatchRunner run_batch = [&](const std::vector<study::CaseDef>& cases) {
     std::vector<bool> before;

@@ -68,6 +68,22 @@ int exitCode(const std::vector<study::CaseResult>& results, bool interrupted) {
 
 }  // namespace
 
+void addSlurmOptions(CLI::App& cmd, bool& slurm, study::SlurmOptions& opt) {
+  cmd.add_flag("--slurm", slurm, "run the cases not yet completed on Slurm, as one job array");
+  cmd.add_option("--partition", opt.partition, "with --slurm: sbatch --partition");
+  cmd.add_option("--time", opt.time, "with --slurm: time limit per case (sbatch --time)");
+  cmd.add_option("--mem", opt.mem, "with --slurm: memory per case (sbatch --mem)");
+  cmd.add_option("--throttle", opt.throttle, "with --slurm: at most N cases at once (--array=...%N)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--sbatch", opt.sbatch_args, "with --slurm: a further sbatch option, passed as it is: --sbatch=--account=ocean");
+}
+
+void requireSlurm(const std::string& command, bool slurm, const study::SlurmOptions& opt) {
+  if (!slurm && (!opt.partition.empty() || !opt.time.empty() || !opt.mem.empty() || opt.throttle > 0 ||
+                 !opt.sbatch_args.empty()))
+    throw Error(command + ": --partition, --time, --mem, --throttle and --sbatch go with --slurm");
+}
+
 int runStudy(const StudyRequest& req) {
   const auto file = study::resolveStudy(req.study);
   const study::StudyDef def = study::loadStudy(file, req.overrides);

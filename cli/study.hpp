@@ -2,6 +2,7 @@
 // The study commands: `moonpool study`, `study status`, `study collect`, `studies`, and `check`
 // of a study file.
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -22,6 +23,11 @@ struct StudyRequest {
   bool wait = false;                         // --wait: with --slurm, wait for the job and collect
   study::SlurmOptions slurm_options;         // --partition --time --mem --throttle --sbatch
 };
+
+// The --slurm options of a command that runs cases (`study`, `operability`), bound to slurm and opt.
+void addSlurmOptions(CLI::App& cmd, bool& slurm, study::SlurmOptions& opt);
+// Throws Error naming the command when an option that goes with --slurm is given without it.
+void requireSlurm(const std::string& command, bool slurm, const study::SlurmOptions& opt);
 
 // Returns 0 when every case completed, 2 when some failed, 130 when interrupted.
 int runStudy(const StudyRequest& req);

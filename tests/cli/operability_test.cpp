@@ -20,6 +20,7 @@
 #include <regex>
 #include <thread>
 
+#include "../support/study_cases.hpp"
 #include "../support/slurm.hpp"
 #include "../support/temp_files.hpp"
 #include "render/video_writer.hpp"
@@ -87,33 +88,11 @@ pid_t startOperability(const fs::path& study, const fs::path& dir) {
   return pid;
 }
 
-int finishedCases(const fs::path& dir) {
-  int n = 0;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir / "cases", ec)) n += fs::exists(e.path() / "result.json");
-  return n;
-}
+using moonpool::test::recordTimes;
+using moonpool::test::waitExit;
 
-void waitForCases(const fs::path& dir, int n) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (finishedCases(dir) < n && std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_GE(finishedCases(dir), n);
-}
-
-int waitExit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// each case's record is written once per run of it: the finished ones keep theirs
-std::map<std::string, fs::file_time_type> recordTimes(const fs::path& dir) {
-  std::map<std::string, fs::file_time_type> t;
-  for (const auto& e : fs::directory_iterator(dir / "cases"))
-    if (fs::exists(e.path() / "result.json")) t[e.path().filename()] = fs::last_write_time(e.path() / "result.json");
-  return t;
-}
+// cases here run a fraction of a second each; the wait allows for a loaded machine
+void waitForCases(const fs::path& dir, int n) { moonpool::test::waitForCases(dir, n, std::chrono::seconds(120)); }
 
 void expectKept(const std::map<std::string, fs::file_time_type>& before, const fs::path& dir) {
   const auto now = recordTimes(dir);

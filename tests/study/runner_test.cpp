@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "../support/study_cases.hpp"
 #include "engine/timeseries_h5.hpp"
 #include "render/video_writer.hpp"
 #include "study/runner.hpp"
@@ -171,33 +172,11 @@ pid_t startStudy(const fs::path& dir, const std::string& extra = "") {
   return pid;
 }
 
-int finishedCases(const fs::path& dir) {
-  int n = 0;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir / "cases", ec)) n += fs::exists(e.path() / "result.json");
-  return n;
-}
+using moonpool::test::recordTimes;
+using moonpool::test::waitExit;
 
-void waitForCases(const fs::path& dir, int n) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (finishedCases(dir) < n && std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_GE(finishedCases(dir), n);
-}
-
-int waitExit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// each case's record is written once per run of it: the finished ones keep theirs
-std::map<std::string, fs::file_time_type> recordTimes(const fs::path& dir) {
-  std::map<std::string, fs::file_time_type> t;
-  for (const auto& e : fs::directory_iterator(dir / "cases"))
-    if (fs::exists(e.path() / "result.json")) t[e.path().filename()] = fs::last_write_time(e.path() / "result.json");
-  return t;
-}
+// cases here run a fraction of a second each; the wait allows for a loaded machine
+void waitForCases(const fs::path& dir, int n) { moonpool::test::waitForCases(dir, n, std::chrono::seconds(60)); }
 
 void expectEveryCaseOnce(const fs::path& dir) {
   EXPECT_EQ(query(dir / "study.sqlite", "SELECT count(*), count(DISTINCT id) FROM cases WHERE status = 'completed'"),

@@ -240,10 +240,11 @@ DatabaseBodyModel::DatabaseBodyModel(const World& world, DatabaseBodyDef def, do
       std::string failures;
       for (const std::string& f : check.failures()) failures += " " + f + ";";
       if (check.valid_count < 2) throw Error(db.source + ": no valid radiation band:" + failures);
-      if (check.valid_count == static_cast<int>(full.omega.size()))
+      // the quiet copy of a scene (its statics) leaves the warning to the scene's own
+      if (!def_.quiet && check.valid_count == static_cast<int>(full.omega.size()))
         std::fprintf(stderr, "warning: %s:%s the radiation uses the whole band (B passive)\n", db.source.c_str(),
                      failures.c_str());
-      else
+      else if (!def_.quiet)
         std::fprintf(stderr, "warning: %s:%s the radiation uses %.3g..%.3g rad/s with its tail above\n",
                      db.source.c_str(), failures.c_str(), full.omega.front(), check.valid_omega_max);
     }

@@ -92,6 +92,7 @@ struct DatabaseBodyDef {
   MeshPressure mesh_pressure = MeshPressure::none;
   const WaveField* waves = nullptr;     // incident waves; null = still water (must outlive the model)
   bool coupling = true;                 // full 6N x 6N matrices; false: each body's own 6x6 blocks
+  bool quiet = false;                   // no warning on the database's checks (a second copy of a scene)
 
   // problems, each naming the field; empty when valid. Refuses: hydrostatics linear with a mesh
   // model applying hydrostatics (buoyancy twice); full excitation with a mesh model applying

@@ -372,6 +372,7 @@ void addDatabaseModels(Simulation& sim, const SceneDef& def, const std::vector<B
     hydro::DatabaseBodyDef d;
     d.database = db;
     d.waves = &ocean.waves();
+    d.quiet = quiet;
     for (std::size_t i = 0; i < def.bodies.size(); ++i) {
       const auto& l = def.databases[i];
       if (!l || l->file != file) continue;
